@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK 9.1 configuration (and FindMPI) needs it.
+project(evtol VERSION 0.1.0 DESCRIPTION "Virtual flight tests of multirotor eVTOL aircraft"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(EVTOL_BUILD_APPS "Build the evtol command line" ON)
+option(EVTOL_BUILD_TESTS "Build the tests" ON)
+option(EVTOL_BUILD_BENCH "Build the benchmarks" ON)
+option(EVTOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(EvtolWarnings)
+include(EvtolSanitizers)
+include(EvtolLibrary)
+include(GNUInstallDirs)
+
+# Library dependencies (see DESIGN.md: rigid and control need Eigen only).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt 9 REQUIRED)
+find_package(spdlog 1.10 REQUIRED)
+find_package(SuiteSparse REQUIRED COMPONENTS config amd cholmod)
+
+foreach(lib librigid libcontrol libmgfv libsliding)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()
+
+# Umbrella target: everything a downstream code needs.
+add_library(evtol INTERFACE)
+add_library(evtol::evtol ALIAS evtol)
+foreach(lib rigid control mgfv sliding)
+  if(TARGET evtol_${lib})
+    target_link_libraries(evtol INTERFACE evtol_${lib})
+  endif()
+endforeach()
+set_target_properties(evtol PROPERTIES EXPORT_NAME evtol)
+
+if(EVTOL_BUILD_APPS)
+  # The app layer: case files, flags, grids, pictures.
+  find_package(tomlplusplus 3.3 REQUIRED)
+  find_package(CLI11 2.1 REQUIRED)
+  find_package(Gmsh REQUIRED)
+  # Debian's VTK 9.1 configuration expects MPI to have been found already.
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
+    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle)
+  add_subdirectory(apps/evtol)
+endif()
+
+if(EVTOL_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(EVTOL_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  add_subdirectory(bench)
+endif()
+
+include(EvtolPackage)

@@ -1,0 +1,28 @@
+# The `evtol` command line: parse flags and cases, compose the libraries, write outputs.
+set(_tune_case ${PROJECT_SOURCE_DIR}/examples/tune/default.toml)
+file(READ ${_tune_case} EVTOL_DEFAULT_TUNE_CASE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tune_case})
+configure_file(embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp @ONLY)
+
+# The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
+add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp)
+target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evtol_app_core PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
+target_compile_features(evtol_app_core PUBLIC cxx_std_20)
+evtol_warnings(evtol_app_core)
+
+add_executable(evtol_app
+  main.cpp
+  figure.cpp
+  tune_command.cpp
+  unavailable_command.cpp
+  versions.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp)
+set_target_properties(evtol_app PROPERTIES OUTPUT_NAME evtol RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(evtol_app PRIVATE EVTOL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(evtol_app PRIVATE
+  evtol_app_core evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
+  fmt::fmt spdlog::spdlog ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS evtol_app MODULES ${VTK_LIBRARIES})
+evtol_warnings(evtol_app)
+install(TARGETS evtol_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

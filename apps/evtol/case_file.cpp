@@ -1,0 +1,247 @@
+#include "case_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace evtol::app {
+namespace {
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date or time";
+  }
+}
+
+std::string format_number(double x) { return fmt::format("{:g}", x); }
+
+}  // namespace
+
+Bounds Bounds::between(double lo, double hi) {
+  return {lo, hi, false, fmt::format("a number in [{:g}, {:g}]", lo, hi)};
+}
+
+bool Bounds::contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  if (lo_open ? !(x > lo) : !(x >= lo)) return false;
+  return x <= hi;
+}
+
+CaseFile CaseFile::from_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(fmt::format("{}: cannot open the case file", path.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return from_string(text.str(), path.string());
+}
+
+CaseFile CaseFile::from_string(std::string_view text, std::string source) {
+  try {
+    toml::table table = toml::parse(text, source);
+    return CaseFile(std::move(table), std::move(source));
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}:{}: not valid TOML: {}", source, e.source().begin.line,
+                                e.source().begin.column, e.description()));
+  }
+}
+
+void CaseFile::apply_overrides(const std::vector<std::string>& assignments) {
+  for (const std::string& assignment : assignments) {
+    const std::size_t eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw CaseError(fmt::format("--set {}: expected key=value, e.g. --set control.interval_s=0.001", assignment));
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    toml::table parsed;
+    try {
+      parsed = toml::parse("value = " + text);
+    } catch (const toml::parse_error&) {
+      parsed.insert_or_assign("value", text);  // a bare word: take it as a string
+    }
+    toml::table* table = &table_;
+    const std::vector<std::string> parts = split_key(key);
+    std::string walked;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!walked.empty()) walked += '.';
+      walked += parts[i];
+      toml::node* child = table->get(parts[i]);
+      if (child == nullptr) {
+        table->insert(parts[i], toml::table{});
+        child = table->get(parts[i]);
+      }
+      table = child->as_table();
+      if (table == nullptr) {
+        throw CaseError(fmt::format("--set {}: '{}' is {} in {}, not a table", assignment, walked,
+                                    type_name(*child), source_));
+      }
+    }
+    table->insert_or_assign(parts.back(), *parsed.get("value"));
+    overrides_[key] = assignment;
+  }
+}
+
+const toml::node* CaseFile::find(const std::string& key) const {
+  const toml::node* node = &table_;
+  for (const std::string& part : split_key(key)) {
+    const toml::table* t = node->as_table();
+    if (t == nullptr) return nullptr;
+    node = t->get(part);
+    if (node == nullptr) return nullptr;
+  }
+  return node;
+}
+
+bool CaseFile::has(const std::string& key) const {
+  return find(key) != nullptr;
+}
+
+std::string CaseFile::where(const std::string& key) const {
+  if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + it->second;
+  const toml::node* node = find(key);
+  if (node != nullptr && node->source().begin.line > 0) {
+    return fmt::format("{}:{}", source_, node->source().begin.line);
+  }
+  return source_;
+}
+
+CaseError CaseFile::error_at(const std::string& key, const std::string& what) const {
+  return CaseError(fmt::format("{}: key '{}': {}", where(key), key, what));
+}
+
+CaseError CaseFile::missing(const std::string& key, const std::string& expected) const {
+  std::string message = fmt::format("{}: missing key '{}' (expected {})", source_, key, expected);
+  // Name what the section does hold, so that a misspelt key is easy to spot.
+  const std::size_t dot = key.rfind('.');
+  const toml::node* section = dot == std::string::npos ? &table_ : find(key.substr(0, dot));
+  if (section != nullptr && section->is_table()) {
+    std::vector<std::string> present;
+    for (const auto& [k, v] : *section->as_table()) {
+      if (!v.is_table()) present.emplace_back(k.str());
+    }
+    if (!present.empty()) {
+      message += fmt::format("; [{}] has: {}", dot == std::string::npos ? "" : key.substr(0, dot), fmt::join(present, ", "));
+    }
+  }
+  return CaseError(message);
+}
+
+double CaseFile::checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const {
+  if (!node.is_number()) throw error_at(key, fmt::format("expected {}, got {}", bounds.text, type_name(node)));
+  const double x = node.value<double>().value();
+  if (!bounds.contains(x)) throw error_at(key, fmt::format("expected {}, got {}", bounds.text, format_number(x)));
+  return x;
+}
+
+double CaseFile::number(const std::string& key, const Bounds& bounds) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  if (node == nullptr) throw missing(key, bounds.text);
+  return checked_number(key, *node, bounds);
+}
+
+double CaseFile::number_or(const std::string& key, double fallback, const Bounds& bounds) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  return node == nullptr ? fallback : checked_number(key, *node, bounds);
+}
+
+bool CaseFile::boolean_or(const std::string& key, bool fallback) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  if (node == nullptr) return fallback;
+  if (!node->is_boolean()) throw error_at(key, fmt::format("expected true or false, got {}", type_name(*node)));
+  return node->value<bool>().value();
+}
+
+std::string CaseFile::choice_or(const std::string& key, const std::string& fallback,
+                                const std::vector<std::string>& allowed) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  const std::string options = fmt::format("one of \"{}\"", fmt::join(allowed, "\", \""));
+  if (node == nullptr) return fallback;
+  if (!node->is_string()) throw error_at(key, fmt::format("expected {}, got {}", options, type_name(*node)));
+  const std::string value = node->value<std::string>().value();
+  for (const std::string& a : allowed) {
+    if (a == value) return value;
+  }
+  throw error_at(key, fmt::format("expected {}, got \"{}\"", options, value));
+}
+
+std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  const std::string expected = fmt::format("an array of three numbers, each {}", bounds.text);
+  if (node == nullptr) throw missing(key, expected);
+  const toml::array* a = node->as_array();
+  if (a == nullptr || a->size() != 3) {
+    throw error_at(key, fmt::format("expected {}, got {}", expected,
+                                    a ? fmt::format("{} elements", a->size()) : type_name(*node)));
+  }
+  std::array<double, 3> v{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_number() || !bounds.contains(e.value<double>().value())) {
+      throw error_at(key, fmt::format("expected {}; element {} is {}", expected, i + 1,
+                                      e.is_number() ? format_number(e.value<double>().value()) : type_name(e)));
+    }
+    v[i] = e.value<double>().value();
+  }
+  return v;
+}
+
+void CaseFile::collect_unknown(const toml::table& table, const std::string& prefix,
+                               std::vector<std::string>& out) const {
+  for (const auto& [k, node] : table) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = node.as_table()) {
+      collect_unknown(*sub, key, out);
+    } else if (read_.count(key) == 0) {
+      out.push_back(key);
+    }
+  }
+}
+
+void CaseFile::reject_unknown_keys() const {
+  std::vector<std::string> unknown;
+  collect_unknown(table_, "", unknown);
+  if (unknown.empty()) return;
+  const std::string& key = unknown.front();
+  const std::size_t dot = key.rfind('.');
+  const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+  std::vector<std::string> known;
+  for (const std::string& r : read_) {
+    if (section.empty() ? r.find('.') == std::string::npos
+                        : (r.rfind(section + ".", 0) == 0 && r.find('.', section.size() + 1) == std::string::npos)) {
+      known.push_back(r.substr(section.empty() ? 0 : section.size() + 1));
+    }
+  }
+  std::string message = fmt::format("{}: unknown key '{}'", where(key), key);
+  if (!known.empty()) {
+    message += fmt::format(" (expected one of: {})", fmt::join(known, ", "));
+  }
+  if (unknown.size() > 1) message += fmt::format("; {} more unknown key(s) follow it", unknown.size() - 1);
+  throw CaseError(message);
+}
+
+}  // namespace evtol::app

@@ -1,0 +1,80 @@
+#pragma once
+// A TOML case file with the checks a user needs: every key is read through a typed getter that
+// says what it expects, `--set key=value` overrides are applied on top, and whatever the case
+// holds that nothing read is an error (a misspelt key must not be ignored silently). Every error
+// names the file, the line, the key and what was expected.
+#include <array>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace evtol::app {
+
+/// A case that cannot be used; what() is the one-line message for the user.
+class CaseError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Accepted range of a number, and how to say it.
+struct Bounds {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  std::string text = "a number";
+
+  static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true, "a positive number"}; }
+  static Bounds non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, "a number >= 0"}; }
+  static Bounds between(double lo, double hi);
+  [[nodiscard]] bool contains(double x) const;
+};
+
+class CaseFile {
+ public:
+  /// Parses a file; a syntax error becomes a CaseError with its line.
+  static CaseFile from_file(const std::filesystem::path& path);
+  /// Parses text that stands for a file (an embedded default case), named `source`.
+  static CaseFile from_string(std::string_view text, std::string source);
+
+  /// Applies `key=value` overrides (value in TOML syntax; a bare word is taken as a string).
+  void apply_overrides(const std::vector<std::string>& assignments);
+
+  [[nodiscard]] double number(const std::string& key, const Bounds& bounds = {});
+  [[nodiscard]] double number_or(const std::string& key, double fallback, const Bounds& bounds = {});
+  [[nodiscard]] bool boolean_or(const std::string& key, bool fallback);
+  [[nodiscard]] std::string choice_or(const std::string& key, const std::string& fallback,
+                                      const std::vector<std::string>& allowed);
+  [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds = {});
+  [[nodiscard]] bool has(const std::string& key) const;
+
+  /// Throws a CaseError for the first key that no getter read.
+  void reject_unknown_keys() const;
+
+  /// A CaseError located at `key` (for checks that involve several values).
+  [[nodiscard]] CaseError error_at(const std::string& key, const std::string& what) const;
+
+  [[nodiscard]] const std::string& source() const { return source_; }
+
+ private:
+  CaseFile(toml::table table, std::string source) : table_(std::move(table)), source_(std::move(source)) {}
+
+  [[nodiscard]] const toml::node* find(const std::string& key) const;
+  [[nodiscard]] std::string where(const std::string& key) const;
+  [[nodiscard]] CaseError missing(const std::string& key, const std::string& expected) const;
+  [[nodiscard]] double checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const;
+  void collect_unknown(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) const;
+
+  toml::table table_;
+  std::string source_;
+  std::set<std::string> read_;                         // keys some getter asked for
+  std::map<std::string, std::string> overrides_;       // key -> the `--set` text that put it there
+};
+
+}  // namespace evtol::app

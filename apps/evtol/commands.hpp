@@ -1,0 +1,25 @@
+#pragma once
+// The subcommands of `evtol`. Each one reads a case (or the embedded default), checks all of it
+// before writing anything, and writes its results through an OutputDir.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace evtol::app {
+
+struct CommandOptions {
+  std::optional<std::filesystem::path> case_path;  // none: the embedded default case
+  std::filesystem::path out_dir;
+  std::vector<std::string> overrides;              // `--set key=value`
+};
+
+/// Exit codes shared by all subcommands.
+enum ExitCode : int { ok = 0, failure = 1, bad_input = 2, unavailable = 3 };
+
+int run_tune(const CommandOptions& options);
+
+/// A subcommand whose work has not landed in this build: says so and returns `unavailable`.
+int report_unavailable(const std::string& command, const std::string& what_it_will_do);
+
+}  // namespace evtol::app

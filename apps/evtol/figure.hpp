@@ -1,0 +1,35 @@
+#pragma once
+// Line plots written as PNG files through VTK's charts, rendered off-screen. VTK needs an X
+// server for that; the README's commands run the app under `xvfb-run -a` when none is set.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace evtol::app {
+
+struct Series {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+  bool dashed = false;
+};
+
+struct Panel {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::vector<Series> series;
+};
+
+struct Figure {
+  std::vector<Panel> panels;
+  int columns = 2;
+  int width_px = 1400;
+  int height_px = 1000;
+};
+
+/// Renders the figure off-screen and writes it as a PNG. Throws std::runtime_error when the
+/// render window cannot be created (no X server) or the file cannot be written.
+void write_png(const Figure& figure, const std::filesystem::path& path);
+
+}  // namespace evtol::app

@@ -1,0 +1,90 @@
+// evtol: the command line. Thin on purpose: it parses flags, hands the case to a subcommand and
+// turns errors into one clear message and an exit code (2 for bad input).
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "case_file.hpp"
+#include "commands.hpp"
+#include "mgfv/log.hpp"
+#include "versions.hpp"
+
+namespace {
+
+using evtol::app::CommandOptions;
+
+CLI::App* add_command(CLI::App& app, const std::string& name, const std::string& description,
+                      CommandOptions& options, const std::string& default_out) {
+  CLI::App* sub = app.add_subcommand(name, description);
+  sub->add_option("CASE", options.case_path, "TOML case file (default: the embedded default case)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--out", options.out_dir, "output folder (replaced as a whole when the run succeeds)")
+      ->default_val(default_out);
+  sub->add_option("--set", options.overrides, "override a case value, e.g. --set control.interval_s=0.001")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->type_name("KEY=VALUE");
+  return sub;
+}
+
+void install_logger(bool verbose, bool quiet) {
+  auto logger = spdlog::stderr_color_mt("evtol");
+  logger->set_pattern("%^[%l]%$ %v");
+  logger->set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
+  spdlog::set_default_logger(logger);
+  mgfv::set_logger(logger);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"evtol: virtual flight tests of multirotor eVTOL aircraft (flow, sliding meshes, rigid body, control)"};
+  app.set_version_flag("--version", "evtol " EVTOL_VERSION "\n" + evtol::app::dependency_versions());
+  app.require_subcommand(1);
+  bool verbose = false;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "more log output");
+  app.add_flag("-q,--quiet", quiet, "warnings and errors only");
+
+  CommandOptions fly, tune, mesh, flow;
+  std::string aero = "model";
+  std::string preset = "tiny";
+  CLI::App* fly_cmd = add_command(app, "fly", "fly the takeoff -> climb -> yaw scenario", fly, "out/fly");
+  fly_cmd->add_option("--aero", aero, "aerodynamic model")->check(CLI::IsMember({"model", "disk", "blades"}));
+  CLI::App* tune_cmd = add_command(app, "tune", "tune the PD gains on the linear SISO models (Eqs. 9-14)", tune,
+                                   "out/tune");
+  CLI::App* mesh_cmd = add_command(app, "mesh", "generate the eleven-domain grid of the aircraft", mesh, "out/mesh");
+  mesh_cmd->add_option("--preset", preset, "grid resolution")->check(CLI::IsMember({"tiny", "coarse", "paper"}));
+  mesh_cmd->add_option("--aero", aero, "propeller domains")->check(CLI::IsMember({"blades", "disk"}));
+  CLI::App* flow_cmd = add_command(app, "flow", "run a nondimensional flow case on a moving grid", flow, "out/flow");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : evtol::app::bad_input;
+  }
+
+  install_logger(verbose, quiet);
+  try {
+    if (*tune_cmd) return evtol::app::run_tune(tune);
+    if (*fly_cmd) {
+      return evtol::app::report_unavailable(
+          "fly", "fly the paper's takeoff, climb and yaw with the propeller-law, actuator-disk or resolved-blade model");
+    }
+    if (*mesh_cmd) return evtol::app::report_unavailable("mesh", "build the aircraft's eleven-domain grid with gmsh");
+    if (*flow_cmd) {
+      return evtol::app::report_unavailable("flow", "run nondimensional Euler cases on moving unstructured grids");
+    }
+  } catch (const evtol::app::CaseError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return evtol::app::bad_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return evtol::app::failure;
+  }
+  return evtol::app::failure;
+}

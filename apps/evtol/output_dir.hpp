@@ -1,0 +1,30 @@
+#pragma once
+// An output folder that never looks complete before it is: everything is written into a hidden
+// sibling folder, renamed onto the requested name only by commit(). A run that fails or is
+// interrupted leaves the previous results (if any) untouched and removes its partial folder.
+#include <filesystem>
+
+namespace evtol::app {
+
+class OutputDir {
+ public:
+  explicit OutputDir(std::filesystem::path final_path);
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+  ~OutputDir();
+
+  /// Where to write a file while the run goes on (sub-folders are created on request).
+  [[nodiscard]] std::filesystem::path file(const std::filesystem::path& relative) const;
+
+  /// Moves the finished folder onto its final name, replacing an older result there.
+  void commit();
+
+  [[nodiscard]] const std::filesystem::path& final_path() const { return final_; }
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path partial_;
+  bool committed_ = false;
+};
+
+}  // namespace evtol::app

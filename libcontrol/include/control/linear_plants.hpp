@@ -1,0 +1,41 @@
+#pragma once
+// The linear SISO models of the paper's Eqs. 9-14, linearised at hover: after the mixing each
+// channel is an integrator from its handling value to its rate,
+//   dy/dt = gain * u + feedthrough * du/dt.
+// The feedthrough carries the rotors' inertia on yaw: speeding rotors up reacts on the body at
+// once (rotor_acceleration_torque); the other channels have none.
+
+#include <Eigen/Core>
+
+#include "control/layout.hpp"
+#include "control/propeller_law.hpp"
+
+namespace control {
+
+struct SisoPlant {
+  double gain;                // [rate unit / s] per rad/s of handling
+  double feedthrough = 0.0;   // [rate unit] per rad/s of handling
+};
+
+// Channel order: climb (throttle), roll (aileron), yaw (rudder), pitch (elevator).
+struct ChannelPlants {
+  SisoPlant climb, roll, yaw, pitch;
+};
+
+struct AirframeLinearisation {
+  double mass_kg;
+  Eigen::Vector3d inertia_diag_kgm2;  // Ixx (roll), Iyy (yaw), Izz (pitch)
+  double g;
+  double rotor_inertia_kgm2 = 0.0;    // per rotor, about its own axis
+};
+
+// At the eight-propeller hover w0 = sqrt(m g / (8 A)), with K_T = 2 A w0, K_A = 2 B w0:
+//   climb  gain 8 K_T / m          (the throttle moves all eight rotors),
+//   roll   gain sum|z_i| K_T / Ixx, pitch gain sum|x_i| K_T / Izz (the layout's moment arms),
+//   yaw    gain 8 K_A / Iyy, feedthrough 8 J / Iyy.
+// Computed as (effectiveness at hover) x (mixing column) / inertia, so the numbers follow the
+// layout rather than a formula. Throws std::invalid_argument for non-positive mass/inertia/g.
+ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
+                            const AirframeLinearisation& airframe);
+
+}  // namespace control
