@@ -1,13 +1,26 @@
 # The `evtol` command line: parse flags and cases, compose the libraries, write outputs.
-set(_tune_case ${PROJECT_SOURCE_DIR}/examples/tune/default.toml)
-file(READ ${_tune_case} EVTOL_DEFAULT_TUNE_CASE)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tune_case})
+set(_flight_case ${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml)
+file(READ ${_flight_case} EVTOL_DEFAULT_FLIGHT_CASE)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_flight_case})
+
+# The flight of model mode: aircraft geometry and mass model, aerodynamic-model interface,
+# flight loop and its summary. No I/O: the app and the tests share it.
+add_library(evtol_flight STATIC
+  flight/aircraft_geometry.cpp
+  flight/aero_model.cpp
+  flight/flight_case.cpp
+  flight/flight_sim.cpp
+  flight/flight_summary.cpp)
+target_include_directories(evtol_flight PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evtol_flight PUBLIC evtol::rigid evtol::control PRIVATE fmt::fmt)
+target_compile_features(evtol_flight PUBLIC cxx_std_20)
+evtol_warnings(evtol_flight)
 configure_file(embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp @ONLY)
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
-add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp)
+add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evtol_app_core PUBLIC tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(evtol_app_core PUBLIC evtol_flight tomlplusplus::tomlplusplus fmt::fmt)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)
 
@@ -15,6 +28,7 @@ add_executable(evtol_app
   main.cpp
   figure.cpp
   tune_command.cpp
+  fly_command.cpp
   unavailable_command.cpp
   versions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp)

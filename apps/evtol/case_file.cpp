@@ -1,5 +1,6 @@
 #include "case_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -47,23 +48,41 @@ bool Bounds::contains(double x) const {
   return x <= hi;
 }
 
-CaseFile CaseFile::from_file(const std::filesystem::path& path) {
+CaseFile CaseFile::from_file(const std::filesystem::path& path) { return from_file_chain(path, 0); }
+
+CaseFile CaseFile::from_file_chain(const std::filesystem::path& path, int depth) {
+  if (depth > 8) throw CaseError(fmt::format("{}: the chain of 'base' cases is deeper than 8 (a loop?)", path.string()));
   std::ifstream in(path);
   if (!in) throw CaseError(fmt::format("{}: cannot open the case file", path.string()));
   std::stringstream text;
   text << in.rdbuf();
-  return from_string(text.str(), path.string());
+  CaseFile own = from_string(text.str(), path.string());
+  const toml::node* base = own.layers_.back().table.get("base");
+  if (base == nullptr) return own;
+  if (!base->is_string()) {
+    throw CaseError(fmt::format("{}:{}: key 'base': expected the path of another case, got {}", path.string(),
+                                base->source().begin.line, type_name(*base)));
+  }
+  const std::filesystem::path base_path = path.parent_path() / base->value<std::string>().value();
+  CaseFile chain = from_file_chain(base_path, depth + 1);
+  chain.layers_.push_back(std::move(own.layers_.back()));
+  chain.read_.insert("base");
+  return chain;
 }
 
 CaseFile CaseFile::from_string(std::string_view text, std::string source) {
   try {
     toml::table table = toml::parse(text, source);
-    return CaseFile(std::move(table), std::move(source));
+    std::vector<Layer> layers;
+    layers.push_back(Layer{std::move(table), std::move(source)});
+    return CaseFile(std::move(layers));
   } catch (const toml::parse_error& e) {
     throw CaseError(fmt::format("{}:{}:{}: not valid TOML: {}", source, e.source().begin.line,
                                 e.source().begin.column, e.description()));
   }
 }
+
+std::filesystem::path CaseFile::folder() const { return std::filesystem::path(source()).parent_path(); }
 
 void CaseFile::apply_overrides(const std::vector<std::string>& assignments) {
   for (const std::string& assignment : assignments) {
@@ -79,12 +98,17 @@ void CaseFile::apply_overrides(const std::vector<std::string>& assignments) {
     } catch (const toml::parse_error&) {
       parsed.insert_or_assign("value", text);  // a bare word: take it as a string
     }
-    toml::table* table = &table_;
+    if (layers_.back().source != "--set") layers_.push_back(Layer{toml::table{}, "--set"});
+    toml::table* table = &layers_.back().table;
     const std::vector<std::string> parts = split_key(key);
     std::string walked;
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!walked.empty()) walked += '.';
       walked += parts[i];
+      if (const Found below = find_in_layers(walked); below.node != nullptr && !below.node->is_table()) {
+        throw CaseError(fmt::format("--set {}: '{}' is {} in {}, not a table", assignment, walked,
+                                    type_name(*below.node), below.layer->source));
+      }
       toml::node* child = table->get(parts[i]);
       if (child == nullptr) {
         table->insert(parts[i], toml::table{});
@@ -93,7 +117,7 @@ void CaseFile::apply_overrides(const std::vector<std::string>& assignments) {
       table = child->as_table();
       if (table == nullptr) {
         throw CaseError(fmt::format("--set {}: '{}' is {} in {}, not a table", assignment, walked,
-                                    type_name(*child), source_));
+                                    type_name(*child), "an earlier --set"));
       }
     }
     table->insert_or_assign(parts.back(), *parsed.get("value"));
@@ -101,15 +125,18 @@ void CaseFile::apply_overrides(const std::vector<std::string>& assignments) {
   }
 }
 
-const toml::node* CaseFile::find(const std::string& key) const {
-  const toml::node* node = &table_;
-  for (const std::string& part : split_key(key)) {
-    const toml::table* t = node->as_table();
-    if (t == nullptr) return nullptr;
-    node = t->get(part);
-    if (node == nullptr) return nullptr;
+CaseFile::Found CaseFile::find_in_layers(const std::string& key) const {
+  const std::vector<std::string> parts = split_key(key);
+  for (auto layer = layers_.rbegin(); layer != layers_.rend(); ++layer) {
+    const toml::node* node = &layer->table;
+    for (const std::string& part : parts) {
+      const toml::table* t = node->as_table();
+      node = t == nullptr ? nullptr : t->get(part);
+      if (node == nullptr) break;
+    }
+    if (node != nullptr) return Found{node, &*layer};
   }
-  return node;
+  return {};
 }
 
 bool CaseFile::has(const std::string& key) const {
@@ -117,12 +144,14 @@ bool CaseFile::has(const std::string& key) const {
 }
 
 std::string CaseFile::where(const std::string& key) const {
-  if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + it->second;
-  const toml::node* node = find(key);
-  if (node != nullptr && node->source().begin.line > 0) {
-    return fmt::format("{}:{}", source_, node->source().begin.line);
+  const Found found = find_in_layers(key);
+  if (found.layer != nullptr && found.layer->source == "--set") {
+    if (auto it = overrides_.find(key); it != overrides_.end()) return "--set " + it->second;
   }
-  return source_;
+  if (found.node != nullptr && found.node->source().begin.line > 0) {
+    return fmt::format("{}:{}", found.layer->source, found.node->source().begin.line);
+  }
+  return found.layer != nullptr ? found.layer->source : source();
 }
 
 CaseError CaseFile::error_at(const std::string& key, const std::string& what) const {
@@ -130,15 +159,25 @@ CaseError CaseFile::error_at(const std::string& key, const std::string& what) co
 }
 
 CaseError CaseFile::missing(const std::string& key, const std::string& expected) const {
-  std::string message = fmt::format("{}: missing key '{}' (expected {})", source_, key, expected);
+  std::string message = fmt::format("{}: missing key '{}' (expected {})", source(), key, expected);
   // Name what the section does hold, so that a misspelt key is easy to spot.
   const std::size_t dot = key.rfind('.');
-  const toml::node* section = dot == std::string::npos ? &table_ : find(key.substr(0, dot));
-  if (section != nullptr && section->is_table()) {
-    std::vector<std::string> present;
-    for (const auto& [k, v] : *section->as_table()) {
-      if (!v.is_table()) present.emplace_back(k.str());
+  std::set<std::string> present;
+  for (const Layer& layer : layers_) {
+    const toml::node* section = &layer.table;
+    if (dot != std::string::npos) {
+      for (const std::string& part : split_key(key.substr(0, dot))) {
+        const toml::table* t = section->as_table();
+        section = t == nullptr ? nullptr : t->get(part);
+        if (section == nullptr) break;
+      }
     }
+    if (section == nullptr || !section->is_table()) continue;
+    for (const auto& [k, v] : *section->as_table()) {
+      if (!v.is_table()) present.emplace(k.str());
+    }
+  }
+  {
     if (!present.empty()) {
       message += fmt::format("; [{}] has: {}", dot == std::string::npos ? "" : key.substr(0, dot), fmt::join(present, ", "));
     }
@@ -216,7 +255,7 @@ void CaseFile::collect_unknown(const toml::table& table, const std::string& pref
     const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const toml::table* sub = node.as_table()) {
       collect_unknown(*sub, key, out);
-    } else if (read_.count(key) == 0) {
+    } else if (read_.count(key) == 0 && std::find(out.begin(), out.end(), key) == out.end()) {
       out.push_back(key);
     }
   }
@@ -224,7 +263,7 @@ void CaseFile::collect_unknown(const toml::table& table, const std::string& pref
 
 void CaseFile::reject_unknown_keys() const {
   std::vector<std::string> unknown;
-  collect_unknown(table_, "", unknown);
+  for (auto layer = layers_.rbegin(); layer != layers_.rend(); ++layer) collect_unknown(layer->table, "", unknown);
   if (unknown.empty()) return;
   const std::string& key = unknown.front();
   const std::size_t dot = key.rfind('.');

@@ -2,7 +2,8 @@
 // A TOML case file with the checks a user needs: every key is read through a typed getter that
 // says what it expects, `--set key=value` overrides are applied on top, and whatever the case
 // holds that nothing read is an error (a misspelt key must not be ignored silently). Every error
-// names the file, the line, the key and what was expected.
+// names the file, the line, the key and what was expected. A case may start from another one
+// (`base = "other.toml"`, relative to the case's folder) and change only what differs.
 #include <array>
 #include <filesystem>
 #include <limits>
@@ -38,7 +39,7 @@ struct Bounds {
 
 class CaseFile {
  public:
-  /// Parses a file; a syntax error becomes a CaseError with its line.
+  /// Parses a file (and its `base` chain); a syntax error becomes a CaseError with its line.
   static CaseFile from_file(const std::filesystem::path& path);
   /// Parses text that stands for a file (an embedded default case), named `source`.
   static CaseFile from_string(std::string_view text, std::string source);
@@ -60,19 +61,33 @@ class CaseFile {
   /// A CaseError located at `key` (for checks that involve several values).
   [[nodiscard]] CaseError error_at(const std::string& key, const std::string& what) const;
 
-  [[nodiscard]] const std::string& source() const { return source_; }
+  /// The case's own name (the last file of a `base` chain).
+  [[nodiscard]] const std::string& source() const { return layers_.back().source; }
+  /// The folder that relative paths in the case refer to.
+  [[nodiscard]] std::filesystem::path folder() const;
 
  private:
-  CaseFile(toml::table table, std::string source) : table_(std::move(table)), source_(std::move(source)) {}
+  // One file of a `base` chain, or the `--set` overrides on top. Later layers win.
+  struct Layer {
+    toml::table table;
+    std::string source;
+  };
+  struct Found {
+    const toml::node* node = nullptr;
+    const Layer* layer = nullptr;
+  };
 
-  [[nodiscard]] const toml::node* find(const std::string& key) const;
+  explicit CaseFile(std::vector<Layer> layers) : layers_(std::move(layers)) {}
+  static CaseFile from_file_chain(const std::filesystem::path& path, int depth);
+
+  [[nodiscard]] Found find_in_layers(const std::string& key) const;
+  [[nodiscard]] const toml::node* find(const std::string& key) const { return find_in_layers(key).node; }
   [[nodiscard]] std::string where(const std::string& key) const;
   [[nodiscard]] CaseError missing(const std::string& key, const std::string& expected) const;
   [[nodiscard]] double checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const;
   void collect_unknown(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) const;
 
-  toml::table table_;
-  std::string source_;
+  std::vector<Layer> layers_;
   std::set<std::string> read_;                         // keys some getter asked for
   std::map<std::string, std::string> overrides_;       // key -> the `--set` text that put it there
 };

@@ -17,7 +17,16 @@ struct CommandOptions {
 /// Exit codes shared by all subcommands.
 enum ExitCode : int { ok = 0, failure = 1, bad_input = 2, unavailable = 3 };
 
+/// `evtol fly`: one or more cases flown in turn, outputs overlaid.
+struct FlyOptions {
+  std::vector<std::filesystem::path> case_paths;  // none: the embedded default case
+  std::filesystem::path out_dir;
+  std::vector<std::string> overrides;
+  std::string aero = "model";
+};
+
 int run_tune(const CommandOptions& options);
+int run_fly(const FlyOptions& options);
 
 /// A subcommand whose work has not landed in this build: says so and returns `unavailable`.
 int report_unavailable(const std::string& command, const std::string& what_it_will_do);

@@ -1,10 +1,11 @@
 #pragma once
-// Default cases compiled into the binary from examples/, so `evtol tune` runs with no file.
+// Default cases compiled into the binary from examples/, so `evtol fly` and `evtol tune` run
+// with no file.
 #include <string_view>
 
 namespace evtol::app {
 
-/// examples/tune/default.toml
-extern const std::string_view default_tune_case;
+/// examples/takeoff_yaw/alt12.toml
+extern const std::string_view default_flight_case;
 
 }  // namespace evtol::app

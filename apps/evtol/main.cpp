@@ -49,11 +49,22 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "more log output");
   app.add_flag("-q,--quiet", quiet, "warnings and errors only");
 
-  CommandOptions fly, tune, mesh, flow;
-  std::string aero = "model";
+  CommandOptions tune, mesh, flow;
+  evtol::app::FlyOptions fly;
+  std::string aero = "blades";
   std::string preset = "tiny";
-  CLI::App* fly_cmd = add_command(app, "fly", "fly the takeoff -> climb -> yaw scenario", fly, "out/fly");
-  fly_cmd->add_option("--aero", aero, "aerodynamic model")->check(CLI::IsMember({"model", "disk", "blades"}));
+  CLI::App* fly_cmd = app.add_subcommand("fly", "fly the takeoff -> climb -> yaw scenario");
+  fly_cmd->add_option("CASE", fly.case_paths, "TOML case files, flown in turn and overlaid (default: the embedded alt12 case)")
+      ->check(CLI::ExistingFile);
+  fly_cmd->add_option("--out", fly.out_dir, "output folder (replaced as a whole when the run succeeds)")
+      ->default_val("out/fly");
+  fly_cmd->add_option("--set", fly.overrides, "override a case value (in every case), e.g. --set flight.end_time_s=40")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->type_name("KEY=VALUE");
+  fly_cmd->add_option("--aero", fly.aero, "aerodynamic model: model (propeller law), disk, blades")
+      ->check(CLI::IsMember({"model", "disk", "blades"}))
+      ->default_val("model");
   CLI::App* tune_cmd = add_command(app, "tune", "tune the PD gains on the linear SISO models (Eqs. 9-14)", tune,
                                    "out/tune");
   CLI::App* mesh_cmd = add_command(app, "mesh", "generate the eleven-domain grid of the aircraft", mesh, "out/mesh");
@@ -71,10 +82,7 @@ int main(int argc, char** argv) {
   install_logger(verbose, quiet);
   try {
     if (*tune_cmd) return evtol::app::run_tune(tune);
-    if (*fly_cmd) {
-      return evtol::app::report_unavailable(
-          "fly", "fly the paper's takeoff, climb and yaw with the propeller-law, actuator-disk or resolved-blade model");
-    }
+    if (*fly_cmd) return evtol::app::run_fly(fly);
     if (*mesh_cmd) return evtol::app::report_unavailable("mesh", "build the aircraft's eleven-domain grid with gmsh");
     if (*flow_cmd) {
       return evtol::app::report_unavailable("flow", "run nondimensional Euler cases on moving unstructured grids");

@@ -11,6 +11,8 @@
 #include "embedded_cases.hpp"
 #include "figure.hpp"
 #include "json_writer.hpp"
+#include "flight/flight_case.hpp"
+#include "flight_case_reader.hpp"
 #include "output_dir.hpp"
 
 #include "control/allocation.hpp"
@@ -38,70 +40,7 @@ constexpr std::array<ChannelInfo, 4> channels{{
     {control::Channel::elevator, "elevator", "pitch rate", "rad/s"},
 }};
 
-struct TuneCase {
-  control::AirframeLinearisation airframe;
-  control::PropellerLaw law{};
-  control::CoaxialLayoutParams layout{};
-  double min_speed_ratio = 0.3;
-  double max_speed_ratio = 1.6;
-  double interval_s = 0.002;
-  double motor_lag_s = 0.0;
-  std::array<control::TuneRequest, 4> requests{};
-};
 
-TuneCase read_case(CaseFile& c) {
-  TuneCase t;
-  t.airframe.mass_kg = c.number("aircraft.mass_kg", Bounds::positive());
-  t.airframe.g = c.number_or("aircraft.gravity_mps2", 9.80665, Bounds::positive());
-  const auto inertia = c.vector3("aircraft.inertia_kgm2", Bounds::positive());
-  t.airframe.inertia_diag_kgm2 = Eigen::Vector3d(inertia[0], inertia[1], inertia[2]);
-  t.airframe.rotor_inertia_kgm2 = c.number_or("aircraft.rotor_inertia_kgm2", 0.0, Bounds::non_negative());
-  t.law.thrust_coeff = c.number("propellers.thrust_coeff_Ns2", Bounds::positive());
-  t.law.torque_coeff = c.number("propellers.torque_coeff_Nms2", Bounds::positive());
-  t.layout.half_length_x_m = c.number("propellers.half_length_x_m", Bounds::positive());
-  t.layout.half_width_z_m = c.number("propellers.half_width_z_m", Bounds::positive());
-  t.layout.mid_height_y_m = c.number_or("propellers.mid_height_y_m", 0.0);
-  t.layout.coaxial_spacing_m = c.number("propellers.coaxial_spacing_m", Bounds::positive());
-  t.min_speed_ratio = c.number_or("propellers.min_speed_ratio", 0.3, Bounds::between(0.0, 1.0));
-  t.max_speed_ratio = c.number_or("propellers.max_speed_ratio", 1.6, Bounds{1.0, 10.0, true, "a number in (1, 10]"});
-  if (!(t.min_speed_ratio < 1.0)) {
-    throw c.error_at("propellers.min_speed_ratio", "must be below 1 so that the aircraft can hover");
-  }
-  t.interval_s = c.number("control.interval_s", Bounds::positive());
-  t.motor_lag_s = c.number_or("control.motor_lag_s", 0.0, Bounds::non_negative());
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    const std::string section = std::string("tune.") + channels[i].name;
-    t.requests[i].settling_time_s = c.number(section + ".settling_time_s", Bounds::positive());
-    t.requests[i].step = c.number(section + ".step", Bounds::positive());
-    if (t.requests[i].settling_time_s < 5.0 * t.interval_s) {
-      throw c.error_at(section + ".settling_time_s",
-                       fmt::format("{:g} s is shorter than five control intervals ({:g} s each)",
-                                   t.requests[i].settling_time_s, t.interval_s));
-    }
-  }
-  c.reject_unknown_keys();
-  return t;
-}
-
-const control::SisoPlant& plant_of(const control::ChannelPlants& p, control::Channel ch) {
-  switch (ch) {
-    case control::Channel::throttle: return p.climb;
-    case control::Channel::aileron: return p.roll;
-    case control::Channel::rudder: return p.yaw;
-    case control::Channel::elevator: return p.pitch;
-  }
-  return p.climb;
-}
-
-const control::PdGains& gains_of(const control::ChannelGains& g, control::Channel ch) {
-  switch (ch) {
-    case control::Channel::throttle: return g.throttle;
-    case control::Channel::aileron: return g.aileron;
-    case control::Channel::rudder: return g.rudder;
-    case control::Channel::elevator: return g.elevator;
-  }
-  return g.throttle;
-}
 
 void write_response(JsonWriter& j, const control::PdGains& g, const control::StepResponse& r) {
   j.key("kp").value(g.kp).key("kd").value(g.kd);
@@ -118,38 +57,58 @@ struct ChannelResult {
   control::StepResponse paper_response;
 };
 
+// The nonlinear 6-DOF response to the same step as the linear model's: the whole aircraft
+// flown by the controller with the tuned gains, only the one target stepped (the paper's Fig. 6).
+std::vector<double> six_dof_step(const flight::PreparedFlight& p, const flight::FlightCase& c, std::size_t channel,
+                                 double step, double duration, std::vector<double>& t_out) {
+  control::RateTargets after{0.0, 0.0, 0.0, 0.0};
+  (channel == 0 ? after.climb_mps : after.yaw_radps) = step;
+  flight::StepSchedule schedule(0.0, after);
+  flight::FlightSettings settings = p.settings;
+  settings.end_time_s = duration;
+  const flight::PropellerLawModel aero(p.mass.layout, c.law, c.drag);
+  const auto history = flight::simulate(p.airframe, settings, aero, schedule);
+  std::vector<double> y;
+  t_out.clear();
+  for (const auto& r : history) {
+    t_out.push_back(r.t_s);
+    y.push_back(channel == 0 ? r.state.velocity.y() : r.state.angular_velocity.y());
+  }
+  return y;
+}
+
 }  // namespace
 
 int run_tune(const CommandOptions& options) {
   CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
-                                 : CaseFile::from_string(default_tune_case, "embedded default tune case");
+                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
   c.apply_overrides(options.overrides);
-  const TuneCase t = read_case(c);
+  flight::FlightCase fc = read_flight_case(c);
+  fc.gains = flight::GainSource::tuned;  // tuning is what this command is for
   spdlog::info("case: {}", c.source());
-
-  const control::Layout layout = control::coaxial_quad_layout(t.layout);
-  const double w0 = control::hover_speed(t.law, t.airframe.mass_kg, t.airframe.g);
-  const control::SpeedLimits limits{t.min_speed_ratio * w0, t.max_speed_ratio * w0};
-  const control::ChannelPlants plants = control::linear_plants(layout, t.law, t.airframe);
+  const flight::PreparedFlight p = [&] {
+    try {
+      return flight::prepare(fc);
+    } catch (const control::TuningError& e) {
+      throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
+    }
+  }();
+  const double w0 = p.hover_omega_radps;
+  const control::SpeedLimits limits = p.limits;
   const control::ChannelGains paper = control::paper_table5_gains();
-  spdlog::info("hover speed w0 = {:.4f} rad/s, speed limits [{:.1f}, {:.1f}] rad/s", w0, limits.min_radps,
-               limits.max_radps);
+  const Eigen::Matrix3d& inertia = p.mass.model.inertia();
+  spdlog::info("inertia diagonal (I_xx, I_yy, I_zz) = ({:.3f}, {:.3f}, {:.3f}) kg m^2, rotor inertia {:.4f} kg m^2",
+               inertia(0, 0), inertia(1, 1), inertia(2, 2), p.mass.rotor_inertia_kgm2);
 
   std::array<ChannelResult, 4> results{};
   for (std::size_t i = 0; i < channels.size(); ++i) {
     ChannelResult& r = results[i];
-    r.plant = plant_of(plants, channels[i].channel);
-    r.range = control::handling_range(channels[i].channel, w0, limits);
-    const control::LoopSettings loop{t.interval_s, t.motor_lag_s, r.range.min, r.range.max};
-    try {
-      r.tuned = control::tune_pd(r.plant, loop, t.requests[i]);
-    } catch (const control::TuningError& e) {
-      throw c.error_at(std::string("tune.") + channels[i].name + ".settling_time_s", e.what());
-    }
-    r.paper = gains_of(paper, channels[i].channel);
-    r.paper_response = control::step_response(r.plant, r.paper, loop, t.requests[i].step,
-                                              r.tuned.response.t_s.empty() ? 3.0 * t.requests[i].settling_time_s
-                                                                           : r.tuned.response.t_s.back());
+    r.plant = control::plant_of(p.plants, channels[i].channel);
+    r.range = p.handling_ranges[i];
+    r.tuned = *p.tuned[i];
+    const control::LoopSettings loop{fc.interval_s, fc.motor_lag_s, r.range.min, r.range.max};
+    r.paper = control::gains_of(paper, channels[i].channel);
+    r.paper_response = control::step_response(r.plant, r.paper, loop, fc.tune[i].step, r.tuned.response.t_s.back());
   }
 
   OutputDir out(options.out_dir);
@@ -158,9 +117,9 @@ int run_tune(const CommandOptions& options) {
   j.key("case").value(c.source());
   j.key("hover_omega_radps").value(w0);
   j.key("speed_limits_radps").array({limits.min_radps, limits.max_radps});
-  j.key("control_interval_s").value(t.interval_s).key("motor_lag_s").value(t.motor_lag_s);
-  j.key("K_T_N_per_radps").value(2.0 * t.law.thrust_coeff * w0);
-  j.key("K_A_Nm_per_radps").value(2.0 * t.law.torque_coeff * w0);
+  j.key("control_interval_s").value(fc.interval_s).key("motor_lag_s").value(fc.motor_lag_s);
+  j.key("K_T_N_per_radps").value(2.0 * fc.law.thrust_coeff * w0);
+  j.key("K_A_Nm_per_radps").value(2.0 * fc.law.torque_coeff * w0);
   j.key("channels").begin_object();
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const ChannelResult& r = results[i];
@@ -168,7 +127,7 @@ int run_tune(const CommandOptions& options) {
     j.key("target").value(channels[i].target).key("target_unit").value(channels[i].unit);
     j.key("plant_gain").value(r.plant.gain).key("plant_feedthrough").value(r.plant.feedthrough);
     j.key("handling_range_radps").array({r.range.min, r.range.max});
-    j.key("requested_settling_time_s").value(t.requests[i].settling_time_s).key("step").value(t.requests[i].step);
+    j.key("requested_settling_time_s").value(fc.tune[i].settling_time_s).key("step").value(fc.tune[i].step);
     j.key("tuned").begin_object();
     write_response(j, r.tuned.gains, r.tuned.response);
     j.end_object();
@@ -191,7 +150,7 @@ int run_tune(const CommandOptions& options) {
   fig.height_px = 1600;
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const ChannelResult& r = results[i];
-    const double step = t.requests[i].step;
+    const double step = fc.tune[i].step;
     Panel output{fmt::format("{}: {} step of {:g} {}", channels[i].name, channels[i].target, step, channels[i].unit),
                  "time [s]", fmt::format("{} [{}]", channels[i].target, channels[i].unit), {}};
     output.series.push_back({"tuned PD", r.tuned.response.t_s, r.tuned.response.output, false});
@@ -204,6 +163,24 @@ int run_tune(const CommandOptions& options) {
     fig.panels.push_back(std::move(handling));
   }
   write_png(fig, out.file("tune.png"));
+
+  // The paper's Fig. 6: the linear model against the 6-DOF flight, climb speed and yaw rate.
+  Figure fig6;
+  fig6.columns = 2;
+  fig6.width_px = 1400;
+  fig6.height_px = 600;
+  for (std::size_t i : {std::size_t{0}, std::size_t{2}}) {
+    const ChannelResult& r = results[i];
+    std::vector<double> t6;
+    const std::vector<double> y6 =
+        six_dof_step(p, fc, i, fc.tune[i].step, r.tuned.response.t_s.back(), t6);
+    Panel panel{fmt::format("{}: linear model vs 6-DOF flight", channels[i].target), "time [s]",
+                fmt::format("{} [{}]", channels[i].target, channels[i].unit), {}};
+    panel.series.push_back({"linear SISO model", r.tuned.response.t_s, r.tuned.response.output, false});
+    panel.series.push_back({"6-DOF flight", t6, y6, true});
+    fig6.panels.push_back(std::move(panel));
+  }
+  write_png(fig6, out.file("fig6_model_vs_flight.png"));
   out.commit();
 
   fmt::print("hover speed w0 = {:.2f} rad/s ({:.0f} rpm); speed limits {:.1f} .. {:.1f} rad/s\n", w0,
@@ -217,7 +194,7 @@ int run_tune(const CommandOptions& options) {
                r.plant.gain, r.tuned.gains.kp, r.tuned.gains.kd, s.rise_time_s, s.settling_time_s,
                100.0 * s.overshoot_fraction, s.peak_abs_handling);
   }
-  fmt::print("wrote {}/tune.json and tune.png\n", out.final_path().string());
+  fmt::print("wrote {}/tune.json, tune.png and fig6_model_vs_flight.png\n", out.final_path().string());
   return ok;
 }
 

@@ -12,13 +12,13 @@ namespace control {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kKdGridPoints = 20;      // log-spaced, plus Kd = 0
+constexpr int kKdGridPoints = 8;       // log-spaced, plus Kd = 0
 constexpr double kKdGridSpan = 1e-4;   // smallest non-zero Kd relative to the largest
 constexpr int kRefineRounds = 2;
-constexpr int kRefinePoints = 8;
-constexpr double kBisectionRelTol = 1e-7;
+constexpr int kRefinePoints = 4;
+constexpr double kBisectionRelTol = 1e-4;
 constexpr double kSimulatedSettlingTimes = 3.0;  // simulate 3x the request
-constexpr double kMaxWindowIntervals = 1e5;      // longest window for slow responses
+constexpr double kMaxWindowIntervals = 2e4;      // longest window for slow responses
 
 struct Candidate {
   PdGains gains;
@@ -49,7 +49,9 @@ class Tuner {
     if (!admissible(r_hi)) {
       double lo = 0.0, hi = kp_ceiling;
       std::optional<StepResponse> r_lo;
-      while (hi - lo > kBisectionRelTol * hi) {
+      // With lo still 0 the relative test never ends (hi only halves): stop once hi is a
+      // negligible part of the ceiling, where nothing admissible was found.
+      while (hi - lo > kBisectionRelTol * hi && hi > kBisectionRelTol * kp_ceiling) {
         const double mid = 0.5 * (lo + hi);
         StepResponse r = simulate_to_settling(mid, kd);
         if (admissible(r)) {

@@ -38,15 +38,15 @@ evtol_cli_test(version CODE 0 REGEX "VTK 9\\.1.*gmsh 4\\.8" ARGS --version)
 evtol_cli_test("tune writes json and png" CODE 0 OUT ${_work}/tune FILES tune.json tune.png
                ARGS tune --out ${_work}/tune)
 evtol_cli_test("tune with an override" CODE 0 OUT ${_work}/tune-set FILES tune.json tune.png
-               ARGS tune --set control.motor_lag_s=0.02 --out ${_work}/tune-set)
+               ARGS tune --set propellers.motor_lag_s=0.02 --out ${_work}/tune-set)
 evtol_cli_test("unknown key" CODE 2 OUT ${_work}/bad1
-               REGEX "unknown_key\\.toml:24: unknown key 'control\\.intervall_s' \\(expected one of: interval_s, motor_lag_s\\)"
+               REGEX "unknown_key\\.toml:53: unknown key 'control\\.intervall_s' \\(expected one of: gains, interval_s\\)"
                ARGS tune ${_cases}/unknown_key.toml --out ${_work}/bad1)
 evtol_cli_test("negative mass" CODE 2 OUT ${_work}/bad2
                REGEX "negative_mass\\.toml:3: key 'aircraft\\.mass_kg': expected a positive number, got -400"
                ARGS tune ${_cases}/negative_mass.toml --out ${_work}/bad2)
 evtol_cli_test("wrong type" CODE 2 OUT ${_work}/bad3
-               REGEX "wrong_type\\.toml:5: key 'aircraft\\.inertia_kgm2': expected an array of three numbers"
+               REGEX "wrong_type\\.toml:5: key 'aircraft\\.fuselage\\.semi_axes_m': expected an array of three numbers"
                ARGS tune ${_cases}/wrong_type.toml --out ${_work}/bad3)
 evtol_cli_test("bad syntax" CODE 2 OUT ${_work}/bad4 REGEX "bad_syntax\\.toml:4:[0-9]+: not valid TOML"
                ARGS tune ${_cases}/bad_syntax.toml --out ${_work}/bad4)
@@ -56,6 +56,30 @@ evtol_cli_test("bad override" CODE 2 OUT ${_work}/bad5
 evtol_cli_test("unknown override" CODE 2 OUT ${_work}/bad6 REGEX "--set tune\\.yaw\\.step=1: unknown key 'tune\\.yaw\\.step'"
                ARGS tune --set tune.yaw.step=1 --out ${_work}/bad6)
 evtol_cli_test("missing case file" CODE 2 REGEX "CASE" ARGS tune ${_cases}/no_such_case.toml)
-foreach(cmd fly mesh flow)
+foreach(cmd mesh flow)
   evtol_cli_test("${cmd} is not available yet" CODE 3 REGEX "not available in this build" ARGS ${cmd})
 endforeach()
+evtol_cli_test("fly --aero disk is not available yet" CODE 3 REGEX "not available in this build"
+               ARGS fly --aero disk --out ${_work}/fly-disk)
+evtol_cli_test("tune writes the Fig. 6 comparison" CODE 0 OUT ${_work}/tune6 FILES fig6_model_vs_flight.png
+               ARGS tune --out ${_work}/tune6)
+evtol_cli_test("fly writes history, summary and figures" CODE 0 OUT ${_work}/fly
+               FILES history.csv summary.json figures/altitude_yaw.png figures/handling.png figures/force_torque.png
+               REGEX "time to target"
+               ARGS fly --out ${_work}/fly)
+set(_takeoff ${PROJECT_SOURCE_DIR}/examples/takeoff_yaw)
+evtol_cli_test("fly both cases overlaid" CODE 0 OUT ${_work}/fly2
+               FILES alt12/history.csv alt12/summary.json alt12to18/history.csv alt12to18/summary.json
+                     figures/altitude_yaw.png
+               ARGS fly ${_takeoff}/alt12.toml ${_takeoff}/alt12to18.toml --out ${_work}/fly2)
+evtol_cli_test("fly refuses a negative mass" CODE 2 OUT ${_work}/fly-bad1
+               REGEX "negative_mass\\.toml:3: key 'aircraft\\.mass_kg': expected a positive number, got -400"
+               ARGS fly ${_cases}/negative_mass.toml --out ${_work}/fly-bad1)
+evtol_cli_test("fly refuses an unknown key" CODE 2 OUT ${_work}/fly-bad2 REGEX "unknown key 'control\\.intervall_s'"
+               ARGS fly ${_cases}/unknown_key.toml --out ${_work}/fly-bad2)
+evtol_cli_test("fly refuses a target below the start" CODE 2 OUT ${_work}/fly-bad3
+               REGEX "target_below_start\\.toml:5: key 'flight\\.target_altitude_m': expected an altitude above the start \\(0 m\\), got -3"
+               ARGS fly ${_cases}/target_below_start.toml --out ${_work}/fly-bad3)
+evtol_cli_test("fly warns about a yaw target it cannot reach in time" CODE 0 OUT ${_work}/fly-warn
+               REGEX "warning.*needs [0-9.]+ s to reach"
+               ARGS fly --set flight.end_time_s=2.9 --out ${_work}/fly-warn)

@@ -1,6 +1,9 @@
 // Case files: typed reads, overrides, and errors that name where and what.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 #include "case_file.hpp"
 
 using evtol::app::Bounds;
@@ -68,10 +71,30 @@ TEST_CASE("overrides replace values, add keys and say where they came from", "[a
   CHECK_FALSE(c.boolean_or("a.b.flag", true));
   CHECK(message_of([&] { (void)c.number("c.d", Bounds::positive()); }) ==
         "--set c.d=-1: key 'c.d': expected a positive number, got -1");
-  CHECK(message_of([&] { c.apply_overrides({"a.x.y=1"}); }) == "--set a.x.y=1: 'a.x' is a number in t.toml, not a table");
+  CHECK(message_of([&] { c.apply_overrides({"a.n.y=1"}); }) == "--set a.n.y=1: 'a.n' is an integer in t.toml, not a table");
   CHECK(message_of([&] { c.apply_overrides({"novalue"}); }).rfind("--set novalue: expected key=value", 0) == 0);
 }
 
 TEST_CASE("a syntax error gives the line and column", "[app][case]") {
   CHECK(message_of([] { (void)CaseFile::from_string("[a]\nx = [1,\n", "bad.toml"); }).rfind("bad.toml:", 0) == 0);
+}
+
+TEST_CASE("a case starts from its base and names the file each value came from", "[app][case]") {
+  const auto dir = std::filesystem::temp_directory_path() / "evtol-case-base-test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "base.toml") << "[a]\nx = 1.0\ny = 2.0\n";
+  std::ofstream(dir / "child.toml") << "base = \"base.toml\"\n[a]\ny = -3.0\nz = 4.0\n";
+  CaseFile c = CaseFile::from_file(dir / "child.toml");
+  CHECK(c.number("a.x") == 1.0);
+  CHECK(c.number("a.z") == 4.0);
+  const std::string child = (dir / "child.toml").string();
+  const std::string base = (dir / "base.toml").string();
+  CHECK(message_of([&] { (void)c.number("a.y", Bounds::positive()); }) ==
+        child + ":3: key 'a.y': expected a positive number, got -3");
+  CHECK(message_of([&] { c.reject_unknown_keys(); }).empty());
+  CaseFile d = CaseFile::from_file(dir / "child.toml");
+  (void)d.number("a.y");
+  (void)d.number("a.z");
+  CHECK(message_of([&] { d.reject_unknown_keys(); }) == base + ":2: unknown key 'a.x' (expected one of: y, z)");
+  std::filesystem::remove_all(dir);
 }

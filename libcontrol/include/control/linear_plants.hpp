@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "control/handling.hpp"
 #include "control/layout.hpp"
 #include "control/propeller_law.hpp"
 
@@ -21,6 +22,18 @@ struct SisoPlant {
 struct ChannelPlants {
   SisoPlant climb, roll, yaw, pitch;
 };
+
+// The plant a handling channel drives: throttle -> climb, aileron -> roll, rudder -> yaw,
+// elevator -> pitch.
+inline const SisoPlant& plant_of(const ChannelPlants& p, Channel ch) {
+  switch (ch) {
+    case Channel::throttle: return p.climb;
+    case Channel::aileron: return p.roll;
+    case Channel::rudder: return p.yaw;
+    case Channel::elevator: return p.pitch;
+  }
+  return p.climb;
+}
 
 struct AirframeLinearisation {
   double mass_kg;

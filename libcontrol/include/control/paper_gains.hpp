@@ -1,6 +1,7 @@
 #pragma once
 // The paper's Table 5 PD gains, verbatim.
 
+#include "control/handling.hpp"
 #include "control/pd_law.hpp"
 
 namespace control {
@@ -10,6 +11,17 @@ namespace control {
 struct ChannelGains {
   PdGains throttle, aileron, rudder, elevator;
 };
+
+inline PdGains& gains_of(ChannelGains& g, Channel ch) {
+  switch (ch) {
+    case Channel::throttle: return g.throttle;
+    case Channel::aileron: return g.aileron;
+    case Channel::rudder: return g.rudder;
+    case Channel::elevator: return g.elevator;
+  }
+  return g.throttle;
+}
+inline const PdGains& gains_of(const ChannelGains& g, Channel ch) { return gains_of(const_cast<ChannelGains&>(g), ch); }
 
 // Table 5: throttle Kp 2e4, Kd 1e4; aileron 3e2, 1e2; rudder 5e3, 8e3; elevator 2e3, 8e2.
 // The paper does not state the units behind these numbers (its flow solver is nondimensional

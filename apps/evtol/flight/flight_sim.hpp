@@ -1,0 +1,58 @@
+#pragma once
+// The flight loop of model mode: each control interval the controller reads the state, the
+// propellers take its speeds (at once, or through a first-order motor lag), and the rigid body
+// is stepped under the aerodynamic loads, gravity and the rotors' own angular momentum.
+#include <functional>
+#include <vector>
+
+#include "control/allocation.hpp"
+#include "control/controller.hpp"
+#include "control/handling.hpp"
+#include "control/layout.hpp"
+#include "control/propeller_law.hpp"
+#include "flight/aero_model.hpp"
+#include "flight/target_schedule.hpp"
+#include "rigid/model.hpp"
+#include "rigid/state.hpp"
+
+namespace evtol::flight {
+
+/// The fixed description of the flying aircraft (Pinocchio-style: apart from the state).
+struct Airframe {
+  rigid::Model body;                // mass and inertia tensor about the centre of mass
+  control::Layout layout;           // rotor centres relative to the centre of mass
+  double rotor_inertia_kgm2 = 0.0;  // each rotor about its own axis
+  double g = 9.80665;
+};
+
+struct FlightSettings {
+  double interval_s = 0.002;  // physical step = control interval
+  double end_time_s = 30.0;
+  double motor_lag_s = 0.0;   // 0: the rotors take the commanded speed at once
+  control::ControllerSettings controller;
+};
+
+/// One row of the history, at the start of a control interval.
+struct FlightSample {
+  double t_s = 0.0;
+  rigid::State state;
+  control::Handling handling{};              // the controller's demand (throttle absolute)
+  control::Handling unallocated{};           // what the speed limits left out
+  control::PropellerSpeeds omega_radps{};    // the rotors' speeds over the interval's start
+  Eigen::Vector3d aero_force_world_N = Eigen::Vector3d::Zero();
+  Eigen::Vector3d aero_torque_body_Nm = Eigen::Vector3d::Zero();
+  double rotor_torque_y_Nm = 0.0;            // yaw reaction of the rotors' spin-up (body y)
+  double target_altitude_m = 0.0;
+  bool yawing = false;
+};
+
+/// Called now and then with the simulated time; return false to stop early.
+using FlightProgress = std::function<bool(double t_s)>;
+
+/// Flies from `initial` (rotors at the hover speed) until end_time_s. Throws
+/// std::runtime_error if the state stops being finite.
+std::vector<FlightSample> simulate(const Airframe& airframe, const FlightSettings& settings,
+                                   const AerodynamicModel& aero, TargetSchedule& schedule,
+                                   const rigid::State& initial = {}, const FlightProgress& progress = {});
+
+}  // namespace evtol::flight
