@@ -3,4 +3,13 @@
 evtol_library(mgfv
   SOURCES
     src/log.cpp
+    src/mesh.cpp
+    src/mesh_geometry.cpp
+    src/mesh_generators.cpp
+    src/mesh_quality.cpp
+    src/renumbering.cpp
+    src/solver_topology.cpp
+    src/step_geometry.cpp
+    src/euler_operator.cpp
+    src/dual_time.cpp
   PUBLIC_LIBS Eigen3::Eigen spdlog::spdlog fmt::fmt)

@@ -101,6 +101,7 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
   writer->SetFileName(path.string().c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
+  window->Finalize();  // release the GL context before the objects go, in a defined order
   if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path)) {
     throw std::runtime_error("could not write the figure " + path.string());
   }

@@ -1,0 +1,96 @@
+#pragma once
+// The space-time residual of the MGFV method (the operator; dual_time.hpp is the integrator).
+// For one physical step t^n -> t^{n+1} of a moving grid, with q^n given, the residual of a
+// trial q = q^{n+1} is, per cell,
+//   R(q) = [ V^{n+1} q - V^n q^n + Δt Σ_f |S̄_f| F̂(q_L, q_R; n̂_f, v_gn,f) ] / V^{n+1} - Δt s
+// with the fluxes evaluated at the half level q^{n+1/2} = (q^n + q)/2 (Crank–Nicolson-like),
+// n̂ = S̄/|S̄|, v_gn = V_swept / (Δt |S̄|), F̂ Roe's flux in the moving frame, and s a volume
+// source per unit volume and time (actuator disks). A uniform flow gives R = 0 to round-off on
+// any grid motion, because the swept volumes of each cell add up to V^{n+1} - V^n.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mgfv/ideal_gas.hpp"
+#include "mgfv/limiters.hpp"
+#include "mgfv/roe_flux.hpp"
+#include "mgfv/step_geometry.hpp"
+#include "mgfv/topology.hpp"
+
+namespace mgfv {
+
+/// Conserved states, one column per cell.
+using States = Eigen::Matrix<double, 5, Eigen::Dynamic>;
+
+enum class BoundaryKind {
+  slip_wall,  // moving or not: no flow through the face relative to it; pressure does work
+  symmetry,   // a mirror plane (treated as a slip wall moving with the grid)
+  far_field,  // Riemann invariants against the far state, on a moving boundary
+};
+
+struct BoundaryCondition {
+  BoundaryKind kind = BoundaryKind::slip_wall;
+  Primitive far{};  // the far-field state (far_field only)
+};
+
+struct OperatorSettings {
+  IdealGas gas{};
+  RoeSettings roe{};
+  bool second_order = true;                      // MUSCL on primitive variables
+  Limiter limiter = Limiter::van_leer_recast;    // for second_order
+  double venkatakrishnan_k = 5.0;                // eps^2 = (K dx)^3
+};
+
+class EulerOperator {
+ public:
+  /// One condition per boundary tag index used by the topology.
+  EulerOperator(SolverTopology topology, std::vector<BoundaryCondition> conditions, OperatorSettings settings);
+
+  /// Prepares the step: geometry from the node positions at both levels, the time step and q^n.
+  void begin_step(const NodePositions& old_nodes, const NodePositions& new_nodes, double dt, const States& q_old);
+
+  /// Volume sources per unit volume and time (5 x cells, conserved components); zero by default.
+  void set_source(const States& source) { source_ = source; }
+
+  /// R(q) as in the file comment, one column per cell.
+  void residual(const States& q, States& r);
+
+  /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
+  void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
+
+  /// Pressure force and moment about `centre` on the faces of a boundary tag, at the half level
+  /// of q (the force the fluid exerts on the wall, along the outward normal of the fluid).
+  struct Loads {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  };
+  [[nodiscard]] Loads wall_loads(const States& q, int tag, const Eigen::Vector3d& centre) const;
+
+  [[nodiscard]] const StepGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] const SolverTopology& topology() const { return topology_; }
+  [[nodiscard]] const OperatorSettings& settings() const { return settings_; }
+  [[nodiscard]] double dt() const { return dt_; }
+  [[nodiscard]] const States& old_state() const { return q_old_; }
+
+ private:
+  void half_level_primitives(const States& q);
+  void gradients_and_limiters();
+  [[nodiscard]] Primitive reconstruct(std::int32_t cell, std::int32_t face) const;
+  [[nodiscard]] Primitive boundary_state(const Primitive& inside, const BoundaryCondition& bc, const Eigen::Vector3d& n,
+                                         double vgn, bool& use_physical_flux) const;
+
+  SolverTopology topology_;
+  std::vector<BoundaryCondition> conditions_;
+  OperatorSettings settings_;
+  StepGeometry geometry_;
+  double dt_ = 0.0;
+  States q_old_;
+  States source_;
+  // Work arrays at the half level: primitives (rho, u, v, w, p), their gradients and limiters.
+  Eigen::Matrix<double, 5, Eigen::Dynamic> w_;
+  Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
+  Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
+};
+
+}  // namespace mgfv

@@ -1,0 +1,123 @@
+#pragma once
+// Roe's flux-difference splitting through a face that moves with the grid (method notes §3).
+//
+// The face term of the MGFV update, divided by the face area and the time step, is
+// F_n(q) - v_gn q. Its Jacobian is A_n - v_gn I: the eigenvectors are the fixed-grid ones and
+// only the eigenvalues shift, lambda = theta - c, theta, theta, theta, theta + c with the
+// relative normal speed theta = u.n - v_gn. The numerical flux is
+//
+//   H = [F(qL) + F(qR)] / 2 - sum_k |lambda_k| alpha_k r_k / 2,   F(q) = F_n(q) - v_gn q,
+//
+// evaluated at the Roe average, so that sum_k lambda_k alpha_k r_k = F(qR) - F(qL) exactly.
+// Harten's entropy fix smooths |lambda| near zero for the two acoustic (genuinely nonlinear)
+// waves only; the contact and shear waves keep |theta|, so that contacts and slip surfaces
+// moving with the face stay exact (a fix on them would smear every contact at low Mach).
+//
+// Header-only and inline: fixed-size Eigen objects, no heap, three square roots per call.
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "mgfv/ideal_gas.hpp"
+
+namespace mgfv {
+
+struct RoeSettings {
+  /// Harten's delta0: |lambda| -> (lambda^2 + delta^2) / (2 delta) where |lambda| < delta,
+  /// delta = entropy_fix * (|theta~| + c~), applied to the acoustic waves. 0 turns it off.
+  double entropy_fix = 0.1;
+};
+
+/// Roe-averaged state of two primitive states.
+struct RoeAverage {
+  double rho = 0.0;                              ///< sqrt(rhoL rhoR)
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();  ///< sqrt(rho)-weighted velocity
+  double H = 0.0;                                ///< sqrt(rho)-weighted total enthalpy
+  double c2 = 0.0;                               ///< (gamma - 1)(H - |u|^2 / 2)
+  double c = 0.0;                                ///< sqrt(c2)
+};
+
+/// Roe averages. c~^2 is evaluated in the algebraically identical form
+///   c~^2 = (sL cL^2 + sR cR^2)/(sL + sR) + (gamma - 1)/2 sL sR |uR - uL|^2/(sL + sR)^2,
+/// s = sqrt(rho), which is a sum of positive terms (no cancellation at high Mach), and
+/// H~ = c~^2/(gamma - 1) + |u~|^2/2. The result is exactly symmetric in (left, right).
+[[nodiscard]] inline RoeAverage roe_average(const IdealGas& gas, const Primitive& left,
+                                            const Primitive& right) {
+  const double sl = std::sqrt(left.rho);
+  const double sr = std::sqrt(right.rho);
+  const double inv = 1.0 / (sl + sr);
+  const double wl = sl * inv;
+  const double wr = sr * inv;
+  RoeAverage a;
+  a.rho = sl * sr;
+  a.u = wl * left.u + wr * right.u;
+  // s c^2 = s gamma p / rho = gamma p / s.
+  a.c2 = gas.gamma * (left.p / sl + right.p / sr) * inv +
+         0.5 * (gas.gamma - 1.0) * wl * wr * (right.u - left.u).squaredNorm();
+  a.c = std::sqrt(a.c2);
+  a.H = a.c2 / (gas.gamma - 1.0) + 0.5 * a.u.squaredNorm();
+  return a;
+}
+
+/// Harten's entropy fix of |lambda|: (lambda^2 + delta^2)/(2 delta) where |lambda| < delta,
+/// |lambda| otherwise (continuous, with continuous slope, at |lambda| = delta; >= delta/2).
+[[nodiscard]] inline double harten_abs(double lambda, double delta) {
+  const double a = std::abs(lambda);
+  return a < delta ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
+}
+
+/// Numerical flux per unit area through a face of unit normal n (pointing from left, the owner,
+/// to right) moving with normal speed grid_normal_speed: an approximation of F_n - v_gn q.
+/// Multiply by the face area and the time step outside.
+[[nodiscard]] inline Conserved roe_flux(const IdealGas& gas, const Primitive& left,
+                                        const Primitive& right, const Eigen::Vector3d& n,
+                                        double grid_normal_speed, const RoeSettings& settings = {}) {
+  const RoeAverage a = roe_average(gas, left, right);
+  const double un = a.u.dot(n);
+  const double theta = un - grid_normal_speed;
+  const double delta = settings.entropy_fix * (std::abs(theta) + a.c);
+  const double abs1 = harten_abs(theta - a.c, delta);
+  const double abs5 = harten_abs(theta + a.c, delta);
+  const double abs2 = std::abs(theta);
+
+  const double drho = right.rho - left.rho;
+  const double dp = right.p - left.p;
+  const Eigen::Vector3d du = right.u - left.u;
+  const double dun = du.dot(n);
+  const Eigen::Vector3d dut = du - dun * n;  // tangential velocity jump (shear waves)
+  const double inv_c2 = 1.0 / a.c2;
+  const double rcdun = a.rho * a.c * dun;
+
+  // |lambda_k| alpha_k for the acoustic waves, the entropy wave and the shear pair.
+  const double w1 = abs1 * 0.5 * (dp - rcdun) * inv_c2;
+  const double w5 = abs5 * 0.5 * (dp + rcdun) * inv_c2;
+  const double w2 = abs2 * (drho - dp * inv_c2);
+  const double ws = abs2 * a.rho;
+
+  // sum_k |lambda_k| alpha_k r_k with r_{1,5} = [1, u~ -+ c~ n, H~ -+ c~ u~n],
+  // r_2 = [1, u~, |u~|^2/2], shear rho~ [0, du_t, u~.du_t].
+  const double sum = w1 + w5 + w2;
+  const double acoustic = a.c * (w5 - w1);
+  Conserved d;
+  d[0] = sum;
+  d.segment<3>(1) = sum * a.u + acoustic * n + ws * dut;
+  d[4] = (w1 + w5) * a.H + un * acoustic + 0.5 * w2 * a.u.squaredNorm() + ws * a.u.dot(dut);
+
+  return 0.5 * (gas.moving_normal_flux(left, n, grid_normal_speed) +
+                gas.moving_normal_flux(right, n, grid_normal_speed) - d);
+}
+
+/// Largest |eigenvalue| |u.n - v_gn| + c of the Roe-averaged state and of either side
+/// (for local pseudo time steps).
+[[nodiscard]] inline double max_wave_speed(const IdealGas& gas, const Primitive& left,
+                                           const Primitive& right, const Eigen::Vector3d& n,
+                                           double grid_normal_speed) {
+  const RoeAverage a = roe_average(gas, left, right);
+  const double roe = std::abs(a.u.dot(n) - grid_normal_speed) + a.c;
+  const double l = std::abs(left.u.dot(n) - grid_normal_speed) + gas.sound_speed(left);
+  const double r = std::abs(right.u.dot(n) - grid_normal_speed) + gas.sound_speed(right);
+  return std::max(roe, std::max(l, r));
+}
+
+}  // namespace mgfv
