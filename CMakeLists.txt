@@ -27,6 +27,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)
 find_package(SuiteSparse REQUIRED COMPONENTS config amd cholmod)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 foreach(lib librigid libcontrol libmgfv libsliding)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
@@ -53,7 +54,8 @@ if(EVTOL_BUILD_APPS)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
-    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle)
+    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle
+    IOXML IOLegacy)
   add_subdirectory(apps/evtol)
 endif()
 

@@ -1,4 +1,7 @@
 # Benchmarks: built with the project, never run by the test command. See README.md here.
+add_executable(bench_residual residual_bench.cpp)
+target_link_libraries(bench_residual PRIVATE evtol::mgfv)
+evtol_warnings(bench_residual)
 if(EVTOL_BUILD_APPS)
   add_executable(bench_flight_model flight_model_bench.cpp)
   target_link_libraries(bench_flight_model PRIVATE evtol_app_core)

@@ -12,4 +12,4 @@ evtol_library(mgfv
     src/step_geometry.cpp
     src/euler_operator.cpp
     src/dual_time.cpp
-  PUBLIC_LIBS Eigen3::Eigen spdlog::spdlog fmt::fmt)
+  PUBLIC_LIBS Eigen3::Eigen spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)

@@ -27,6 +27,7 @@ struct FlyOptions {
 
 int run_tune(const CommandOptions& options);
 int run_fly(const FlyOptions& options);
+int run_flow(const CommandOptions& options);
 
 /// A subcommand whose work has not landed in this build: says so and returns `unavailable`.
 int report_unavailable(const std::string& command, const std::string& what_it_will_do);

@@ -1,6 +1,7 @@
 #include "mgfv/euler_operator.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -9,6 +10,15 @@
 #include "mgfv/flow_error.hpp"
 
 namespace mgfv {
+namespace {
+
+using Vec5 = Eigen::Matrix<double, 5, 1>;
+
+// The sign with which face f counts for cell c: +1 for its owner (the area vector points out
+// of it), -1 for its neighbour.
+inline double side(const SolverTopology& t, std::int32_t f, std::int32_t c) { return t.owner[f] == c ? 1.0 : -1.0; }
+
+}  // namespace
 
 EulerOperator::EulerOperator(SolverTopology topology, std::vector<BoundaryCondition> conditions,
                              OperatorSettings settings)
@@ -19,6 +29,9 @@ EulerOperator::EulerOperator(SolverTopology topology, std::vector<BoundaryCondit
       throw std::invalid_argument(fmt::format("boundary face {} has tag {}, which has no boundary condition", f, tag));
     }
   }
+  if (topology_.cell_face_offset.size() != static_cast<std::size_t>(topology_.cells) + 1) {
+    throw std::invalid_argument("EulerOperator: the topology has no cell-to-face lists");
+  }
   source_.setZero(5, topology_.cells);
 }
 
@@ -28,71 +41,93 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   geometry_ = step_geometry(topology_, old_nodes, new_nodes);
   dt_ = dt;
   q_old_ = q_old;
+  const std::int32_t nf = topology_.faces();
+  area_.assign(static_cast<std::size_t>(nf), 0.0);
+  vgn_.assign(static_cast<std::size_t>(nf), 0.0);
+  unit_.setZero(3, nf);
+#pragma omp parallel for schedule(static)
+  for (std::int32_t f = 0; f < nf; ++f) {
+    const double a = geometry_.mean_area.col(f).norm();
+    area_[f] = a;
+    if (a > 0.0) {
+      unit_.col(f) = geometry_.mean_area.col(f) / a;
+      vgn_[f] = geometry_.swept[f] / (dt * a);
+    }
+  }
 }
 
 void EulerOperator::half_level_primitives(const States& q) {
   const std::int32_t n = topology_.cells;
   w_.resize(5, n);
+  std::int32_t bad = std::numeric_limits<std::int32_t>::max();
+#pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::int32_t c = 0; c < n; ++c) {
     const Conserved mid = 0.5 * (q_old_.col(c) + q.col(c));
     const Primitive p = settings_.gas.primitive(mid);
-    if (!(p.rho > 0.0) || !(p.p > 0.0) || !std::isfinite(p.u.squaredNorm())) {
-      throw FlowError(c, geometry_.cell_centre.col(c), mid);
-    }
+    if (!(p.rho > 0.0) || !(p.p > 0.0) || !std::isfinite(p.u.squaredNorm())) bad = std::min(bad, c);
     w_.col(c) << p.rho, p.u, p.p;
+  }
+  if (bad != std::numeric_limits<std::int32_t>::max()) {
+    throw FlowError(bad, geometry_.cell_centre.col(bad), 0.5 * (q_old_.col(bad) + q.col(bad)));
   }
 }
 
 void EulerOperator::gradients_and_limiters() {
-  const std::int32_t n = topology_.cells;
+  const std::int32_t n = topology_.cells, nf = topology_.faces();
+  const auto& t = topology_;
   const auto& g = geometry_;
   grad_.setZero(15, n);
   psi_.setOnes(5, n);
   if (!settings_.second_order) return;
   // Green–Gauss at the half level, with the mean area vectors (which close for every cell, so
-  // a uniform field has exactly zero gradient).
-  for (std::int32_t f = 0; f < topology_.faces(); ++f) {
-    const std::int32_t o = topology_.owner[f], nb = topology_.neighbour[f];
-    const Eigen::Matrix<double, 5, 1> wf = nb >= 0 ? Eigen::Matrix<double, 5, 1>(0.5 * (w_.col(o) + w_.col(nb)))
-                                                   : Eigen::Matrix<double, 5, 1>(w_.col(o));
-    const Eigen::Vector3d s = g.mean_area.col(f);
-    for (int k = 0; k < 3; ++k) {
-      grad_.block<5, 1>(5 * k, o) += wf * s[k];
-      if (nb >= 0) grad_.block<5, 1>(5 * k, nb) -= wf * s[k];
-    }
+  // a uniform field has exactly zero gradient). Face values first, then each cell gathers.
+  face_work_.resize(5, nf);
+#pragma omp parallel for schedule(static)
+  for (std::int32_t f = 0; f < nf; ++f) {
+    const std::int32_t o = t.owner[f], nb = t.neighbour[f];
+    face_work_.col(f) = nb >= 0 ? Vec5(0.5 * (w_.col(o) + w_.col(nb))) : Vec5(w_.col(o));
   }
-  for (std::int32_t c = 0; c < n; ++c) grad_.col(c) /= g.volume_half[c];
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    Eigen::Matrix<double, 15, 1> sum = Eigen::Matrix<double, 15, 1>::Zero();
+    for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) {
+      const std::int32_t f = t.cell_faces[k];
+      const Eigen::Vector3d s = side(t, f, c) * g.mean_area.col(f);
+      for (int d = 0; d < 3; ++d) sum.segment<5>(5 * d) += face_work_.col(f) * s[d];
+    }
+    grad_.col(c) = sum / g.volume_half[c];
+  }
   if (settings_.limiter == Limiter::none) return;
 
   // Neighbour extremes (0 included) and the limiter, the smallest over the cell's faces.
-  Eigen::Matrix<double, 5, Eigen::Dynamic> dmax = Eigen::Matrix<double, 5, Eigen::Dynamic>::Zero(5, n);
-  Eigen::Matrix<double, 5, Eigen::Dynamic> dmin = Eigen::Matrix<double, 5, Eigen::Dynamic>::Zero(5, n);
-  for (std::int32_t f = 0; f < topology_.faces(); ++f) {
-    const std::int32_t o = topology_.owner[f], nb = topology_.neighbour[f];
-    if (nb < 0) continue;
-    const Eigen::Matrix<double, 5, 1> d = w_.col(nb) - w_.col(o);
-    dmax.col(o) = dmax.col(o).cwiseMax(d);
-    dmin.col(o) = dmin.col(o).cwiseMin(d);
-    dmax.col(nb) = dmax.col(nb).cwiseMax(-d);
-    dmin.col(nb) = dmin.col(nb).cwiseMin(-d);
-  }
-  for (std::int32_t f = 0; f < topology_.faces(); ++f) {
-    for (const std::int32_t c : {topology_.owner[f], topology_.neighbour[f]}) {
-      if (c < 0) continue;
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    Vec5 dmax = Vec5::Zero(), dmin = Vec5::Zero();
+    const std::int32_t begin = t.cell_face_offset[c], end = t.cell_face_offset[c + 1];
+    for (std::int32_t k = begin; k < end; ++k) {
+      const std::int32_t f = t.cell_faces[k];
+      const std::int32_t other = t.owner[f] == c ? t.neighbour[f] : t.owner[f];
+      if (other < 0) continue;
+      const Vec5 d = w_.col(other) - w_.col(c);
+      dmax = dmax.cwiseMax(d);
+      dmin = dmin.cwiseMin(d);
+    }
+    const double dx = std::cbrt(g.volume_half[c]);
+    const double eps2 = std::pow(settings_.venkatakrishnan_k * dx, 3.0);
+    for (std::int32_t k = begin; k < end; ++k) {
+      const std::int32_t f = t.cell_faces[k];
       const Eigen::Vector3d r = g.face_centre.col(f) - g.cell_centre.col(c);
-      const double dx = std::cbrt(g.volume_half[c]);
-      const double eps2 = std::pow(settings_.venkatakrishnan_k * dx, 3.0);
       for (int v = 0; v < 5; ++v) {
         const double d2 = grad_(v, c) * r.x() + grad_(5 + v, c) * r.y() + grad_(10 + v, c) * r.z();
-        psi_(v, c) = std::min(psi_(v, c), limiter_value(settings_.limiter, d2, dmax(v, c), dmin(v, c), eps2));
+        psi_(v, c) = std::min(psi_(v, c), limiter_value(settings_.limiter, d2, dmax[v], dmin[v], eps2));
       }
     }
   }
 }
 
 Primitive EulerOperator::reconstruct(std::int32_t c, std::int32_t f) const {
-  const Eigen::Matrix<double, 5, 1> w0 = w_.col(c);
-  Eigen::Matrix<double, 5, 1> w = w0;
+  const Vec5 w0 = w_.col(c);
+  Vec5 w = w0;
   if (settings_.second_order) {
     const Eigen::Vector3d r = geometry_.face_centre.col(f) - geometry_.cell_centre.col(c);
     for (int v = 0; v < 5; ++v) {
@@ -135,51 +170,61 @@ Primitive EulerOperator::boundary_state(const Primitive& in, const BoundaryCondi
 void EulerOperator::residual(const States& q, States& r) {
   half_level_primitives(q);
   gradients_and_limiters();
+  const auto& t = topology_;
   const auto& g = geometry_;
-  const std::int32_t n = topology_.cells;
-  r.resize(5, n);
-  for (std::int32_t c = 0; c < n; ++c) r.col(c) = g.volume_new[c] * q.col(c) - g.volume_old[c] * q_old_.col(c);
-  for (std::int32_t f = 0; f < topology_.faces(); ++f) {
-    const Eigen::Vector3d s = g.mean_area.col(f);
-    const double area = s.norm();
-    if (area == 0.0) continue;
-    const Eigen::Vector3d unit = s / area;
-    const double vgn = g.swept[f] / (dt_ * area);
-    const std::int32_t o = topology_.owner[f], nb = topology_.neighbour[f];
+  const std::int32_t n = t.cells, nf = t.faces();
+  face_work_.resize(5, nf);
+#pragma omp parallel for schedule(static)
+  for (std::int32_t f = 0; f < nf; ++f) {
+    if (area_[f] == 0.0) {
+      face_work_.col(f).setZero();
+      continue;
+    }
+    const Eigen::Vector3d unit = unit_.col(f);
+    const std::int32_t o = t.owner[f], nb = t.neighbour[f];
     const Primitive left = reconstruct(o, f);
     Conserved flux;
     if (nb >= 0) {
-      flux = roe_flux(settings_.gas, left, reconstruct(nb, f), unit, vgn, settings_.roe);
+      flux = roe_flux(settings_.gas, left, reconstruct(nb, f), unit, vgn_[f], settings_.roe);
     } else {
       bool physical = false;
-      const Primitive b = boundary_state(left, conditions_[topology_.boundary_tag[f]], unit, vgn, physical);
-      flux = physical ? settings_.gas.moving_normal_flux(b, unit, vgn)
-                      : roe_flux(settings_.gas, left, b, unit, vgn, settings_.roe);
+      const Primitive b = boundary_state(left, conditions_[t.boundary_tag[f]], unit, vgn_[f], physical);
+      flux = physical ? settings_.gas.moving_normal_flux(b, unit, vgn_[f])
+                      : roe_flux(settings_.gas, left, b, unit, vgn_[f], settings_.roe);
     }
-    const Conserved h = (dt_ * area) * flux;
-    r.col(o) += h;
-    if (nb >= 0) r.col(nb) -= h;
+    face_work_.col(f) = (dt_ * area_[f]) * flux;
   }
-  for (std::int32_t c = 0; c < n; ++c) r.col(c) = r.col(c) / g.volume_new[c] - dt_ * source_.col(c);
+  r.resize(5, n);
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    Vec5 sum = g.volume_new[c] * q.col(c) - g.volume_old[c] * q_old_.col(c);
+    for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) {
+      const std::int32_t f = t.cell_faces[k];
+      sum += side(t, f, c) * face_work_.col(f);
+    }
+    r.col(c) = sum / g.volume_new[c] - dt_ * source_.col(c);
+  }
 }
 
 void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const {
-  const auto& g = geometry_;
-  std::vector<double> sum(static_cast<std::size_t>(topology_.cells), 0.0);
+  const auto& t = topology_;
+  const std::int32_t n = t.cells, nf = t.faces();
   const auto prim = [&](std::int32_t c) { return settings_.gas.primitive(0.5 * (q_old_.col(c) + q.col(c))); };
-  for (std::int32_t f = 0; f < topology_.faces(); ++f) {
-    const double area = g.mean_area.col(f).norm();
-    if (area == 0.0) continue;
-    const Eigen::Vector3d unit = g.mean_area.col(f) / area;
-    const double vgn = g.swept[f] / (dt_ * area);
-    const std::int32_t o = topology_.owner[f], nb = topology_.neighbour[f];
+  std::vector<double> speed(static_cast<std::size_t>(nf), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::int32_t f = 0; f < nf; ++f) {
+    if (area_[f] == 0.0) continue;
+    const std::int32_t o = t.owner[f], nb = t.neighbour[f];
     const Primitive wo = prim(o);
-    const double speed = max_wave_speed(settings_.gas, wo, nb >= 0 ? prim(nb) : wo, unit, vgn) * area;
-    sum[o] += speed;
-    if (nb >= 0) sum[nb] += speed;
+    speed[f] = max_wave_speed(settings_.gas, wo, nb >= 0 ? prim(nb) : wo, unit_.col(f), vgn_[f]) * area_[f];
   }
-  dtau.resize(sum.size());
-  for (std::size_t c = 0; c < sum.size(); ++c) dtau[c] = cfl * g.volume_new[c] / sum[c];
+  dtau.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    double sum = 0.0;
+    for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) sum += speed[t.cell_faces[k]];
+    dtau[c] = cfl * geometry_.volume_new[c] / sum;
+  }
 }
 
 EulerOperator::Loads EulerOperator::wall_loads(const States& q, int tag, const Eigen::Vector3d& centre) const {
@@ -193,6 +238,18 @@ EulerOperator::Loads EulerOperator::wall_loads(const States& q, int tag, const E
     loads.moment += (geometry_.face_centre.col(f) - centre).cross(force);
   }
   return loads;
+}
+
+std::size_t EulerOperator::bytes() const {
+  const auto vec = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const auto mat = [](const auto& m) { return static_cast<std::size_t>(m.size()) * sizeof(double); };
+  const auto& t = topology_;
+  const auto& g = geometry_;
+  return vec(t.owner) + vec(t.neighbour) + vec(t.boundary_tag) + vec(t.tri_offset) + vec(t.tris) +
+         vec(t.cell_reference_node) + vec(t.cell_face_offset) + vec(t.cell_faces) + mat(g.mean_area) + vec(g.swept) +
+         mat(g.face_centre) + vec(g.volume_old) + vec(g.volume_new) + vec(g.volume_half) + mat(g.cell_centre) +
+         vec(area_) + vec(vgn_) + mat(unit_) + mat(q_old_) + mat(source_) + mat(w_) + mat(face_work_) + mat(grad_) +
+         mat(psi_);
 }
 
 }  // namespace mgfv

@@ -18,6 +18,8 @@ SolverTopology solver_topology(const Mesh& mesh) {
   for (const Triangle& tri : mesh.triangles()) t.tris.push_back({tri[0], tri[1], tri[2]});
   t.cell_reference_node.resize(static_cast<std::size_t>(t.cells));
   for (Index c = 0; c < t.cells; ++c) t.cell_reference_node[static_cast<std::size_t>(c)] = mesh.cell_nodes(c)[0];
+  t.cell_face_offset = mesh.cell_face_offsets();
+  t.cell_faces = mesh.cell_face_indices();
   return t;
 }
 

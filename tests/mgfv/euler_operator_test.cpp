@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <omp.h>
+
 #include <Eigen/Geometry>
 
 #include "mgfv/dual_time.hpp"
@@ -130,4 +132,30 @@ TEST_CASE("an unphysical state stops the operator and names the cell", "[mgfv][o
   q(4, 5) = -3.0;  // the half-level energy of cell 5 turns negative
   States r;
   CHECK_THROWS_WITH(op.residual(q, r), Catch::Contains("cell 5"));
+}
+
+TEST_CASE("the residual is the same bit for bit on one and on two threads", "[mgfv][operator][threads]") {
+  mgfv::Mesh mesh = mgfv::box_mixed(6, 5, 4);
+  mgfv::jitter(mesh, 0.2, 13);
+  const mgfv::IdealGas gas{};
+  const mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, 0.0), 1.0 / gas.gamma};
+  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf});
+  bcs[2].kind = mgfv::BoundaryKind::slip_wall;
+  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x0 = mgfv::node_positions(mesh.nodes());
+  op.begin_step(x0, moved(x0, 0.02), 0.02, uniform(gas, inf, mesh.num_cells()));
+  States q(5, mesh.num_cells());
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const Eigen::Vector3d p = op.geometry().cell_centre.col(c);
+    q.col(c) = gas.conserved({1.0 + 0.1 * std::sin(4.0 * p.x()), inf.u, inf.p * (1.0 + 0.2 * std::cos(3.0 * p.y()))});
+  }
+  const int threads = omp_get_max_threads();
+  States r1, r2;
+  omp_set_num_threads(1);
+  op.residual(q, r1);
+  omp_set_num_threads(2);
+  op.residual(q, r2);
+  omp_set_num_threads(threads);
+  CHECK((r1.array() == r2.array()).all());
+  CHECK(r1.cwiseAbs().maxCoeff() > 0.0);
 }

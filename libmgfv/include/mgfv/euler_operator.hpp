@@ -7,6 +7,10 @@
 // n̂ = S̄/|S̄|, v_gn = V_swept / (Δt |S̄|), F̂ Roe's flux in the moving frame, and s a volume
 // source per unit volume and time (actuator disks). A uniform flow gives R = 0 to round-off on
 // any grid motion, because the swept volumes of each cell add up to V^{n+1} - V^n.
+// Threads (OpenMP): every loop either runs over faces writing per-face values or over cells
+// gathering their faces in a fixed order, so there are no races and the results are the same
+// bit for bit on any number of threads.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -72,6 +76,8 @@ class EulerOperator {
   [[nodiscard]] const OperatorSettings& settings() const { return settings_; }
   [[nodiscard]] double dt() const { return dt_; }
   [[nodiscard]] const States& old_state() const { return q_old_; }
+  /// Bytes held by the operator for its mesh data, geometry and work arrays (not the caller's states).
+  [[nodiscard]] std::size_t bytes() const;
 
  private:
   void half_level_primitives(const States& q);
@@ -87,8 +93,13 @@ class EulerOperator {
   double dt_ = 0.0;
   States q_old_;
   States source_;
-  // Work arrays at the half level: primitives (rho, u, v, w, p), their gradients and limiters.
+  // Per face, fixed over the step: |S̄|, its unit normal and the normal grid speed.
+  std::vector<double> area_, vgn_;
+  Eigen::Matrix3Xd unit_;
+  // Work arrays at the half level: primitives (rho, u, v, w, p), their gradients and limiters;
+  // per face, the values gathered by the cells (face state for Green–Gauss, then fluxes).
   Eigen::Matrix<double, 5, Eigen::Dynamic> w_;
+  Eigen::Matrix<double, 5, Eigen::Dynamic> face_work_;
   Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
   Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
 };

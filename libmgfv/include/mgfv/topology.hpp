@@ -22,6 +22,10 @@ struct SolverTopology {
   std::vector<std::int32_t> tri_offset;    // per face + 1: its triangles are tris[tri_offset[f] .. tri_offset[f+1])
   std::vector<std::array<std::int32_t, 3>> tris;
   std::vector<std::int32_t> cell_reference_node;  // a node of each cell: origin of its volume sums
+  // The faces of each cell (CSR, cells + 1 offsets), in a fixed order: loops that gather face
+  // values per cell run in parallel without races and sum in the same order on any thread count.
+  std::vector<std::int32_t> cell_face_offset;
+  std::vector<std::int32_t> cell_faces;
 
   [[nodiscard]] std::int32_t faces() const { return static_cast<std::int32_t>(owner.size()); }
 };

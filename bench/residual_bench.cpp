@@ -1,0 +1,71 @@
+// libmgfv residual benchmark: one residual evaluation of the MGFV operator (second order, van
+// Leer recast, Roe) on a jittered tetrahedral box of about a million cells, on 1 and 2 threads;
+// also one dual-time inner iteration (two residuals and the pseudo time steps), and the bytes
+// per cell that the operator and the two state arrays hold.
+// Usage: bench_residual [cells per edge of the cube box, default 55 -> 998 250 tetrahedra] [repetitions]
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "mgfv/dual_time.hpp"
+#include "mgfv/euler_operator.hpp"
+#include "mgfv/mesh_generators.hpp"
+#include "mgfv/renumbering.hpp"
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::max(2, std::atoi(argv[1])) : 55;
+  const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  double t0 = now();
+  mgfv::Mesh mesh = mgfv::box_tetrahedra(n, n, n);
+  mgfv::jitter(mesh, 0.2, 1);
+  const mgfv::CellRenumbering renumbering = mgfv::renumber_cells(mesh);
+  const double t_mesh = now() - t0;
+  const mgfv::IdealGas gas{};
+  const mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, -0.05), 1.0 / gas.gamma};
+  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf});
+  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
+  const auto cells = static_cast<double>(mesh.num_cells());
+  mgfv::States q(5, mesh.num_cells());
+  op.begin_step(x, x, 0.01, q.setZero());
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {  // a smooth non-uniform state: limiters at work
+    const Eigen::Vector3d p = op.geometry().cell_centre.col(c);
+    q.col(c) = gas.conserved({1.0 + 0.1 * std::sin(6.0 * p.x()), inf.u, inf.p * (1.0 + 0.1 * std::cos(5.0 * p.y()))});
+  }
+  op.begin_step(x, x, 0.01, q);
+  mgfv::States r;
+  std::vector<double> dtau;
+  std::printf("mesh: %d x %d x %d box of tetrahedra, %.0f cells, %d faces; generation, jitter, renumbering %.1f s "
+              "(bandwidth %d -> %d)\n",
+              n, n, n, cells, mesh.num_faces(), t_mesh, renumbering.bandwidth_before, renumbering.bandwidth_after);
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    op.residual(q, r);  // warm up
+    double best = 1e30, best_inner = 1e30;
+    for (int k = 0; k < reps; ++k) {
+      t0 = now();
+      op.residual(q, r);
+      best = std::min(best, now() - t0);
+      t0 = now();
+      op.pseudo_time_steps(q, 2.0, dtau);
+      op.residual(q, r);
+      op.residual(q, r);
+      best_inner = std::min(best_inner, now() - t0);
+    }
+    std::printf("%d thread(s): residual %.3f us/cell (%.3f s); inner iteration %.3f us/cell\n", threads,
+                1e6 * best / cells, best, 1e6 * best_inner / cells);
+  }
+  const double bytes = static_cast<double>(op.bytes() + 2 * q.size() * sizeof(double));
+  std::printf("solver state: %.0f bytes/cell (operator: mesh topology, step geometry, work arrays; plus q and R)\n",
+              bytes / cells);
+  return 0;
+}
