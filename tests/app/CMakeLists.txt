@@ -1,7 +1,7 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
-evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp
-                 LIBS evtol_app_core LABELS unit)
+evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp gmsh_mesh_reader_test.cpp
+                 LIBS evtol_app_core Gmsh::Gmsh LABELS unit)
 
 set(_run ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
