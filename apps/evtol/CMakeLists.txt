@@ -30,15 +30,13 @@ add_executable(evtol_app
   figure.cpp
   tune_command.cpp
   fly_command.cpp
+  flow_command.cpp
+  flow_case.cpp
+  flow_output.cpp
   unavailable_command.cpp
   versions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp)
 set_target_properties(evtol_app PROPERTIES OUTPUT_NAME evtol RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-foreach(_f flow_command.cpp flow_case.cpp flow_output.cpp)  # `evtol flow`, while it is being built
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_f})
-    target_sources(evtol_app PRIVATE ${_f})
-  endif()
-endforeach()
 target_compile_definitions(evtol_app PRIVATE EVTOL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(evtol_app PRIVATE
   evtol_app_core evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config

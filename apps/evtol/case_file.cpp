@@ -154,6 +154,23 @@ std::string CaseFile::where(const std::string& key) const {
   return found.layer != nullptr ? found.layer->source : source();
 }
 
+std::vector<std::string> CaseFile::table_names(const std::string& section) const {
+  std::set<std::string> names;
+  for (const Layer& layer : layers_) {
+    const toml::node* node = &layer.table;
+    for (const std::string& part : split_key(section)) {
+      const toml::table* t = node->as_table();
+      node = t == nullptr ? nullptr : t->get(part);
+      if (node == nullptr) break;
+    }
+    if (node == nullptr || !node->is_table()) continue;
+    for (const auto& [k, v] : *node->as_table()) {
+      if (v.is_table()) names.emplace(k.str());
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
 CaseError CaseFile::error_at(const std::string& key, const std::string& what) const {
   return CaseError(fmt::format("{}: key '{}': {}", where(key), key, what));
 }

@@ -54,6 +54,9 @@ class CaseFile {
                                       const std::vector<std::string>& allowed);
   [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds = {});
   [[nodiscard]] bool has(const std::string& key) const;
+  /// The names of the tables directly under `section` (e.g. the tags under [boundary]), over
+  /// the whole `base` chain and the overrides, sorted.
+  [[nodiscard]] std::vector<std::string> table_names(const std::string& section) const;
 
   /// Throws a CaseError for the first key that no getter read.
   void reject_unknown_keys() const;
@@ -61,8 +64,11 @@ class CaseFile {
   /// A CaseError located at `key` (for checks that involve several values).
   [[nodiscard]] CaseError error_at(const std::string& key, const std::string& what) const;
 
-  /// The case's own name (the last file of a `base` chain).
-  [[nodiscard]] const std::string& source() const { return layers_.back().source; }
+  /// The case's own name (the last file of a `base` chain, not the `--set` layer).
+  [[nodiscard]] const std::string& source() const {
+    return layers_.size() > 1 && layers_.back().source == "--set" ? layers_[layers_.size() - 2].source
+                                                                   : layers_.back().source;
+  }
   /// The folder that relative paths in the case refer to.
   [[nodiscard]] std::filesystem::path folder() const;
 

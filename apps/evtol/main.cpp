@@ -84,9 +84,7 @@ int main(int argc, char** argv) {
     if (*tune_cmd) return evtol::app::run_tune(tune);
     if (*fly_cmd) return evtol::app::run_fly(fly);
     if (*mesh_cmd) return evtol::app::report_unavailable("mesh", "build the aircraft's eleven-domain grid with gmsh");
-    if (*flow_cmd) {
-      return evtol::app::report_unavailable("flow", "run nondimensional Euler cases on moving unstructured grids");
-    }
+    if (*flow_cmd) return evtol::app::run_flow(flow);
   } catch (const evtol::app::CaseError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return evtol::app::bad_input;

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "exact_riemann.hpp"
+#include "mgfv/exact_riemann.hpp"
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/mesh_generators.hpp"
@@ -40,7 +40,7 @@ double sod_l1(bool tetrahedra, int nx, bool second_order) {
     op.begin_step(x, x, dt, q);
     (void)mgfv::solve_step(op, q, inner);
   }
-  const mgfv::test::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gas.gamma);
+  const mgfv::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gas.gamma);
   const double t = steps * dt;
   double error = 0.0, volume = 0.0;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {

@@ -1,13 +1,13 @@
 #pragma once
 // The exact solution of the 1-D Riemann problem of a perfect gas (Toro, "Riemann Solvers and
 // Numerical Methods for Fluid Dynamics", ch. 4): the star pressure by Newton's method on the
-// pressure function, then the self-similar solution sampled at x/t. The reference for the
-// shock-tube tests; nothing in it is fitted.
+// pressure function, then the self-similar solution sampled at x/t. The reference of the
+// shock-tube tests and of `evtol flow`'s error norms; nothing in it is fitted.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace mgfv::test {
+namespace mgfv {
 
 struct State1d {
   double rho, u, p;
@@ -89,4 +89,4 @@ class ExactRiemann {
   double g_, cl_ = 0.0, cr_ = 0.0, ps_ = 0.0, us_ = 0.0;
 };
 
-}  // namespace mgfv::test
+}  // namespace mgfv

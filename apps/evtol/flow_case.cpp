@@ -1,0 +1,318 @@
+#include "flow_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+#include <Eigen/Geometry>
+
+#include "mgfv/mesh_generators.hpp"
+
+namespace evtol::app::flow {
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+Eigen::Vector3d vector3_or(CaseFile& c, const std::string& key, const Eigen::Vector3d& fallback,
+                           const Bounds& bounds = {}) {
+  return c.has(key) ? vec(c.vector3(key, bounds)) : fallback;
+}
+
+// An integer in [lo, hi], or the fallback when absent.
+int integer_or(CaseFile& c, const std::string& key, int fallback, int lo, int hi) {
+  const Bounds b{static_cast<double>(lo), static_cast<double>(hi), false,
+                 fmt::format("an integer in [{}, {}]", lo, hi)};
+  const double x = c.number_or(key, fallback, b);
+  if (x != std::floor(x)) throw c.error_at(key, fmt::format("expected {}, got {:g}", b.text, x));
+  return static_cast<int>(x);
+}
+
+std::string required_choice(CaseFile& c, const std::string& file, const std::string& key,
+                            const std::vector<std::string>& allowed) {
+  if (!c.has(key)) {
+    const std::size_t dot = key.rfind('.');
+    const std::string section = key.substr(0, dot);
+    const std::string expected = fmt::format("expected one of \"{}\"", fmt::join(allowed, "\", \""));
+    if (c.has(section)) throw c.error_at(section, fmt::format("missing key '{}' ({})", key.substr(dot + 1), expected));
+    throw CaseError(fmt::format("{}: missing key '{}' ({})", file, key, expected));
+  }
+  return c.choice_or(key, allowed.front(), allowed);
+}
+
+mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::Primitive& fallback) {
+  mgfv::Primitive w;
+  w.rho = c.number_or(prefix + ".rho", fallback.rho, Bounds::positive());
+  w.u = vector3_or(c, prefix + ".u", fallback.u);
+  w.p = c.number_or(prefix + ".p", fallback.p, Bounds::positive());
+  return w;
+}
+
+MeshSpec read_mesh(CaseFile& c, const std::string& file) {
+  MeshSpec m;
+  m.generator_name = required_choice(c, file, "mesh.generator", {"box_hexahedra", "box_tetrahedra", "box_mixed"});
+  m.generator = m.generator_name == "box_hexahedra"    ? Generator::box_hexahedra
+                : m.generator_name == "box_tetrahedra" ? Generator::box_tetrahedra
+                                                       : Generator::box_mixed;
+  const Bounds count{1.0, 100000.0, false, "an integer in [1, 100000]"};
+  const std::array<double, 3> n = c.vector3("mesh.cells", count);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (n[i] != std::floor(n[i])) {
+      throw c.error_at("mesh.cells", fmt::format("expected whole numbers of cells; element {} is {:g}", i + 1, n[i]));
+    }
+    m.cells[i] = static_cast<int>(n[i]);
+  }
+  if (m.generator == Generator::box_mixed && m.cells[0] < 3) {
+    throw c.error_at("mesh.cells", fmt::format("box_mixed needs at least 3 cells in x, got {}", m.cells[0]));
+  }
+  const double total = static_cast<double>(m.cells[0]) * m.cells[1] * m.cells[2] *
+                       (m.generator == Generator::box_tetrahedra ? 6.0 : 1.0);
+  if (total > 5e7)
+    throw c.error_at("mesh.cells", fmt::format("{:.3g} cells is more than this command handles (5e7)", total));
+  m.lengths = vec(c.vector3("mesh.lengths", Bounds::positive()));
+  m.origin = vector3_or(c, "mesh.origin", m.origin);
+  m.jitter = c.number_or("mesh.jitter", m.jitter, Bounds::between(0.0, 0.45));
+  const double seed = c.number_or("mesh.seed", 1.0, Bounds::between(0.0, 9007199254740992.0));
+  if (seed != std::floor(seed)) throw c.error_at("mesh.seed", fmt::format("expected a whole number, got {:g}", seed));
+  m.seed = static_cast<std::uint64_t>(seed);
+  m.renumber = c.boolean_or("mesh.renumber", m.renumber);
+  return m;
+}
+
+void read_initial(CaseFile& c, FlowCase& f) {
+  f.initial = read_state(c, "initial", mgfv::still_air(f.op.gas));
+  int i = 1;
+  for (;; ++i) {
+    const std::string prefix = fmt::format("initial.region.{}", i);
+    if (!c.has(prefix)) break;
+    Region r;
+    r.min = vec(c.vector3(prefix + ".box.min"));
+    r.max = vec(c.vector3(prefix + ".box.max"));
+    for (int k = 0; k < 3; ++k) {
+      if (!(r.max[k] > r.min[k])) {
+        throw c.error_at(prefix + ".box.max", fmt::format("expected each component above box.min; component {} is "
+                                                          "{:g}, box.min has {:g}",
+                                                          k + 1, r.max[k], r.min[k]));
+      }
+    }
+    r.state = read_state(c, prefix, f.initial);
+    f.regions.push_back(r);
+  }
+  if (i == 1 && c.has("initial.region")) {
+    throw c.error_at("initial.region",
+                     "expected numbered tables [initial.region.1], [initial.region.2], ... "
+                     "(later ones win)");
+  }
+  if (c.has("initial.vortex")) {
+    Vortex v;
+    v.centre = vec(c.vector3("initial.vortex.centre"));
+    v.strength = c.number("initial.vortex.strength", Bounds::non_negative());
+    v.radius = c.number_or("initial.vortex.radius", v.radius, Bounds::positive());
+    const double g = f.op.gas.gamma;
+    const double dip =
+        (g - 1.0) * v.strength * v.strength / (8.0 * g * std::numbers::pi * std::numbers::pi) * std::exp(1.0);
+    if (!(dip < 1.0)) {
+      throw c.error_at(
+          "initial.vortex.strength",
+          fmt::format("a vortex of strength {:g} has no positive temperature at its centre "
+                      "(T/T_inf = 1 - {:.4g}); expected a strength below {:.4g}",
+                      v.strength, dip,
+                      std::sqrt(8.0 * g * std::numbers::pi * std::numbers::pi / ((g - 1.0) * std::exp(1.0)))));
+    }
+    f.vortex = v;
+  }
+}
+
+void read_boundaries(CaseFile& c, FlowCase& f, const std::vector<std::string>& names) {
+  const std::string& file = f.source;
+  for (const std::string& name : names) {
+    const std::string prefix = "boundary." + name;
+    Boundary b;
+    b.tag = name;
+    b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "far_field", "symmetry"});
+    if (b.kind_name == "slip_wall") {
+      b.condition.kind = mgfv::BoundaryKind::slip_wall;
+    } else if (b.kind_name == "symmetry") {
+      b.condition.kind = mgfv::BoundaryKind::symmetry;
+    } else {
+      b.condition.kind = mgfv::BoundaryKind::far_field;
+      b.condition.far = read_state(c, prefix, f.initial);
+    }
+    f.boundaries.push_back(std::move(b));
+  }
+}
+
+void read_motion(CaseFile& c, FlowCase& f) {
+  Motion& m = f.motion;
+  m.kind_name = c.choice_or("motion.kind", "none", {"none", "rigid", "deformation", "piston"});
+  m.centre = f.mesh.origin + 0.5 * f.mesh.lengths;
+  const auto rigid_part = [&] {
+    m.velocity = vector3_or(c, "motion.velocity", m.velocity);
+    m.angular_velocity = vector3_or(c, "motion.angular_velocity", m.angular_velocity);
+    m.centre = vector3_or(c, "motion.centre", m.centre);
+  };
+  if (m.kind_name == "none") {
+    m.kind = MotionKind::none;
+  } else if (m.kind_name == "rigid") {
+    m.kind = MotionKind::rigid;
+    rigid_part();
+  } else if (m.kind_name == "deformation") {
+    m.kind = MotionKind::deformation;
+    m.amplitude = c.number("motion.amplitude", Bounds::between(0.0, 1.0));
+    m.frequency = c.number("motion.frequency", Bounds::non_negative());
+    rigid_part();
+  } else {
+    m.kind = MotionKind::piston;
+    m.speed = c.number("motion.speed", Bounds::positive());
+  }
+}
+
+void read_solver(CaseFile& c, FlowCase& f) {
+  const int order = integer_or(c, "solver.order", 2, 1, 2);
+  f.op.second_order = order == 2;
+  f.limiter_name = c.choice_or("solver.limiter", "van_leer_recast",
+                               {"van_leer_recast", "venkatakrishnan", "barth_jespersen", "none"});
+  f.op.limiter = f.limiter_name == "van_leer_recast"   ? mgfv::Limiter::van_leer_recast
+                 : f.limiter_name == "venkatakrishnan" ? mgfv::Limiter::venkatakrishnan
+                 : f.limiter_name == "barth_jespersen" ? mgfv::Limiter::barth_jespersen
+                                                       : mgfv::Limiter::none;
+  f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix, Bounds::between(0.0, 1.0));
+  f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k, Bounds::positive());
+  f.dual.cfl = c.number_or("solver.cfl", f.dual.cfl, Bounds::positive());
+  f.dual.max_iterations = integer_or(c, "solver.max_inner", f.dual.max_iterations, 1, 100000);
+  f.dual.relative_drop = c.number_or("solver.relative_drop", f.dual.relative_drop, Bounds::between(0.0, 1.0));
+  f.dual.absolute_floor = c.number_or("solver.absolute_floor", f.dual.absolute_floor, Bounds::non_negative());
+}
+
+void read_exact(CaseFile& c, FlowCase& f) {
+  Exact& e = f.exact;
+  e.kind_name = c.choice_or("exact.kind", "none", {"none", "sod", "free_stream", "vortex"});
+  e.kind = e.kind_name == "sod"           ? ExactKind::sod
+           : e.kind_name == "free_stream" ? ExactKind::free_stream
+           : e.kind_name == "vortex"      ? ExactKind::vortex
+                                          : ExactKind::none;
+  if (e.kind == ExactKind::sod) {
+    const double lo = f.mesh.origin.x(), hi = lo + f.mesh.lengths.x();
+    e.position = c.number_or("exact.position", 0.5 * (lo + hi),
+                             Bounds{lo, hi, true, fmt::format("an x inside the box, in ({:g}, {:g})", lo, hi)});
+    if (f.motion.kind != MotionKind::none) {
+      throw c.error_at("exact.kind", "the Sod solution is for a fixed tube; expected motion.kind = \"none\"");
+    }
+  }
+  if (e.kind == ExactKind::vortex && !f.vortex) {
+    throw c.error_at("exact.kind",
+                     "\"vortex\" compares with the [initial.vortex] carried by the flow; the case has none");
+  }
+}
+
+}  // namespace
+
+FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std::string>& boundary_names) {
+  FlowCase f;
+  f.source = file.string();
+  f.name = file.stem().string();
+  f.mesh = read_mesh(c, f.source);
+  read_initial(c, f);
+  read_boundaries(c, f, boundary_names);
+  f.dt = c.number("time.dt", Bounds::positive());
+  f.end_time = c.number("time.end_time", Bounds::positive());
+  read_motion(c, f);
+  if (f.motion.kind == MotionKind::piston && !(f.motion.speed * f.end_time < f.mesh.lengths.x())) {
+    throw c.error_at("motion.speed",
+                     fmt::format("at {:g} the piston reaches the xmax end of the {:g} long box at "
+                                 "t = {:g}, before time.end_time = {:g}",
+                                 f.motion.speed, f.mesh.lengths.x(), f.mesh.lengths.x() / f.motion.speed, f.end_time));
+  }
+  read_solver(c, f);
+  f.every = integer_or(c, "output.every", f.every, 1, 100000000);
+  f.cells_csv = c.boolean_or("output.cells_csv", f.cells_csv);
+  read_exact(c, f);
+  if (f.end_time / f.dt > 1e7) {
+    throw c.error_at("time.dt", fmt::format("{:.3g} steps to time.end_time = {:g}; expected at most 1e7",
+                                            f.end_time / f.dt, f.end_time));
+  }
+  c.reject_unknown_keys();
+  return f;
+}
+
+mgfv::Mesh generate_mesh(const MeshSpec& s) {
+  const auto [nx, ny, nz] = s.cells;
+  mgfv::Mesh mesh = s.generator == Generator::box_hexahedra    ? mgfv::box_hexahedra(nx, ny, nz, s.lengths, s.origin)
+                    : s.generator == Generator::box_tetrahedra ? mgfv::box_tetrahedra(nx, ny, nz, s.lengths, s.origin)
+                                                               : mgfv::box_mixed(nx, ny, nz, s.lengths, s.origin);
+  if (s.jitter > 0.0) mgfv::jitter(mesh, s.jitter, s.seed);
+  return mesh;
+}
+
+mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t) {
+  mgfv::Primitive w = c.initial;
+  if (!c.vortex) return w;
+  const Vortex& v = *c.vortex;
+  const double g = c.op.gas.gamma;
+  const Eigen::Vector3d centre = v.centre + c.initial.u * t;
+  const double dx = (x.x() - centre.x()) / v.radius, dy = (x.y() - centre.y()) / v.radius;
+  const double r2 = dx * dx + dy * dy;
+  const double pi = std::numbers::pi;
+  const double temperature = 1.0 - (g - 1.0) * v.strength * v.strength / (8.0 * g * pi * pi) * std::exp(1.0 - r2);
+  w.rho = c.initial.rho * std::pow(temperature, 1.0 / (g - 1.0));
+  w.p = c.initial.p * std::pow(temperature, g / (g - 1.0));
+  const double swirl = v.strength / (2.0 * pi) * std::sqrt(c.initial.p / c.initial.rho) * std::exp(0.5 * (1.0 - r2));
+  w.u = c.initial.u + swirl * Eigen::Vector3d(-dy, dx, 0.0);
+  return w;
+}
+
+mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x) {
+  mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.initial;
+  for (const Region& r : c.regions) {
+    if ((x.array() >= r.min.array()).all() && (x.array() <= r.max.array()).all()) w = r.state;
+  }
+  return w;
+}
+
+NodeMotion::NodeMotion(const Motion& motion, Eigen::Matrix3Xd x0) : motion_(motion), x0_(std::move(x0)) {
+  if (x0_.cols() == 0) {
+    min_ = max_ = Eigen::Vector3d::Zero();
+  } else {
+    min_ = x0_.rowwise().minCoeff();
+    max_ = x0_.rowwise().maxCoeff();
+  }
+}
+
+Eigen::Matrix3Xd NodeMotion::at(double t) const {
+  const Motion& m = motion_;
+  if (m.kind == MotionKind::none) return x0_;
+  Eigen::Matrix3Xd x(3, x0_.cols());
+  const Eigen::Vector3d size = max_ - min_;
+  if (m.kind == MotionKind::piston) {
+    const double xp = m.speed * t;
+    const double lx = size.x();
+    for (Eigen::Index i = 0; i < x0_.cols(); ++i) {
+      x.col(i) = x0_.col(i);
+      x(0, i) = min_.x() + xp + (x0_(0, i) - min_.x()) * (lx - xp) / lx;
+    }
+    return x;
+  }
+  const double w = m.angular_velocity.norm();
+  const Eigen::Matrix3d rotation =
+      w > 0.0 ? Eigen::AngleAxisd(w * t, m.angular_velocity / w).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d shift = m.centre + m.velocity * t;
+  const double pi = std::numbers::pi;
+  const double wave = m.kind == MotionKind::deformation ? m.amplitude * std::sin(2.0 * pi * m.frequency * t) : 0.0;
+  for (Eigen::Index i = 0; i < x0_.cols(); ++i) {
+    Eigen::Vector3d p = x0_.col(i);
+    if (wave != 0.0) {
+      const Eigen::Vector3d s = (p - min_).cwiseQuotient(size);
+      const Eigen::Vector3d sn(std::sin(pi * s.x()), std::sin(pi * s.y()), std::sin(pi * s.z()));
+      p += wave * size.cwiseProduct(Eigen::Vector3d(sn.y() * sn.z(), sn.z() * sn.x(), sn.x() * sn.y()));
+    }
+    x.col(i) = shift + rotation * (p - m.centre);
+  }
+  return x;
+}
+
+}  // namespace evtol::app::flow

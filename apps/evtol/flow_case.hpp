@@ -1,0 +1,155 @@
+#pragma once
+// The case of `evtol flow` as plain data, its reader (every key through CaseFile), the mesh it
+// asks for, its initial state and the prescribed node motion. Nondimensional throughout, as in
+// the paper: rho_inf = 1, p_inf = 1/gamma, so that c_inf = 1.
+//
+// The TOML layout (keys in [] are optional, with the default after '='):
+//   [mesh]     generator = "box_hexahedra" | "box_tetrahedra" | "box_mixed"; cells = [nx, ny, nz];
+//              lengths = [..]; [origin = [0, 0, 0]]; [jitter = 0] (fraction of the shortest edge);
+//              [seed = 1]; [renumber = true]. (`file = ...` is refused: not available yet.)
+//   [initial]  [rho = 1], [u = [0, 0, 0]], [p = 1/gamma]: the default state;
+//              [initial.region.1], [initial.region.2], ...: box = {min = [..], max = [..]} and any
+//              of rho, u, p, overriding the state for the cells whose centroid lies in the box
+//              (later regions win; numbered tables because the case reader reads tables only);
+//              [initial.vortex]: centre = [x, y, z], strength (beta), [radius = 1], an isentropic
+//              vortex about the z axis through centre, superposed on the default state.
+//   [boundary.<tag>]  kind = "slip_wall" | "far_field" | "symmetry"; far_field: [rho], [u], [p]
+//              (default: the default initial state). Every mesh tag needs one, and each one a tag.
+//   [motion]   [kind = "none"] | "rigid" | "deformation" | "piston": see NodeMotion.
+//   [time]     dt, end_time (the last step is shortened to end exactly at end_time).
+//   [solver]   [order = 2], [limiter = "van_leer_recast"], [entropy_fix = 0.1], [cfl = 2],
+//              [max_inner = 50], [relative_drop = 1e-3], [absolute_floor = 1e-13],
+//              [venkatakrishnan_k = 5].
+//   [output]   [every = 10] (steps between .vtu files; the first and last step are always written),
+//              [cells_csv = false].
+//   [exact]    [kind = "none"] | "sod" ([position] of the discontinuity, default the middle of
+//              the box in x; left and right states taken from the initial state at the ends) |
+//              "free_stream" | "vortex" (the initial vortex carried by the default velocity).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "case_file.hpp"
+#include "mgfv/dual_time.hpp"
+#include "mgfv/euler_operator.hpp"
+#include "mgfv/ideal_gas.hpp"
+#include "mgfv/mesh.hpp"
+
+namespace evtol::app::flow {
+
+enum class Generator { box_hexahedra, box_tetrahedra, box_mixed };
+
+struct MeshSpec {
+  Generator generator = Generator::box_hexahedra;
+  std::string generator_name = "box_hexahedra";
+  std::array<int, 3> cells{1, 1, 1};
+  Eigen::Vector3d lengths = Eigen::Vector3d::Ones();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double jitter = 0.0;  // fraction of the shortest edge at a node
+  std::uint64_t seed = 1;
+  bool renumber = true;
+};
+
+struct Region {
+  Eigen::Vector3d min, max;
+  mgfv::Primitive state;
+};
+
+/// The isentropic vortex of Yee et al. about the z axis, in the units of the default state:
+/// r = |x - centre| / radius in the xy plane, T/T_inf = 1 - (gamma-1) beta^2 / (8 gamma pi^2)
+/// exp(1 - r^2), rho = rho_inf (T/T_inf)^(1/(gamma-1)), p = p_inf (T/T_inf)^(gamma/(gamma-1)),
+/// velocity u_inf + beta / (2 pi) sqrt(p_inf / rho_inf) exp((1 - r^2) / 2) (-y', x') / radius.
+struct Vortex {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double strength = 0.0;
+  double radius = 1.0;
+};
+
+struct Boundary {
+  std::string tag;
+  std::string kind_name;
+  mgfv::BoundaryCondition condition;
+};
+
+enum class MotionKind { none, rigid, deformation, piston };
+
+struct Motion {
+  MotionKind kind = MotionKind::none;
+  std::string kind_name = "none";
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double amplitude = 0.0;  // deformation, as a fraction of the box lengths
+  double frequency = 0.0;  // deformation
+  double speed = 0.0;      // piston
+};
+
+enum class ExactKind { none, sod, free_stream, vortex };
+
+struct Exact {
+  ExactKind kind = ExactKind::none;
+  std::string kind_name = "none";
+  double position = 0.5;  // sod: the initial discontinuity (x)
+};
+
+struct FlowCase {
+  std::string name;    // the file's stem
+  std::string source;  // the file
+  MeshSpec mesh;
+  mgfv::Primitive initial;
+  std::vector<Region> regions;
+  std::optional<Vortex> vortex;
+  std::vector<Boundary> boundaries;
+  Motion motion;
+  double dt = 0.0;
+  double end_time = 0.0;
+  mgfv::OperatorSettings op;
+  mgfv::DualTimeSettings dual;
+  std::string limiter_name = "van_leer_recast";
+  int every = 10;
+  bool cells_csv = false;
+  Exact exact;
+};
+
+/// Reads the whole case (and rejects unknown keys). `file`: the case file (its stem names the
+/// case); `boundary_names`: the tables under [boundary], from CaseFile::table_names("boundary").
+[[nodiscard]] FlowCase read_flow_case(CaseFile& c, const std::filesystem::path& file,
+                                      const std::vector<std::string>& boundary_names);
+
+/// The mesh the case asks for: generated, jittered, faces built (not renumbered).
+[[nodiscard]] mgfv::Mesh generate_mesh(const MeshSpec& spec);
+
+/// The initial state at a point: the default, the vortex, then the regions in order.
+[[nodiscard]] mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x);
+
+/// The vortex carried by the default velocity for a time t, at a point (exact for the Euler
+/// equations in an unbounded domain).
+[[nodiscard]] mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t);
+
+/// The prescribed node positions x(t) from the positions x0 at t = 0, with b_min, b_max the
+/// bounding box of x0 (s = (x0 - b_min) / (b_max - b_min) the scaled coordinates):
+///   none:        x = x0;
+///   rigid:       x = c + R(w t) (x0 - c) + v t, R(w t) the rotation by |w| t about w;
+///   deformation: x = c + R(w t) (x0 + d - c) + v t, d = a sin(2 pi f t) L * (sin(pi s_y)
+///                sin(pi s_z), sin(pi s_z) sin(pi s_x), sin(pi s_x) sin(pi s_y)), L = b_max - b_min;
+///   piston:      x = x_p + (x0 - x_min)(L_x - x_p) / L_x + x_min with x_p = speed t: the xmin face
+///                moves at `speed` in +x, the gas between it and xmax is compressed uniformly.
+class NodeMotion {
+ public:
+  NodeMotion(const Motion& motion, Eigen::Matrix3Xd x0);
+  [[nodiscard]] Eigen::Matrix3Xd at(double t) const;
+  [[nodiscard]] const Eigen::Vector3d& box_min() const { return min_; }
+  [[nodiscard]] const Eigen::Vector3d& box_max() const { return max_; }
+
+ private:
+  Motion motion_;
+  Eigen::Matrix3Xd x0_;
+  Eigen::Vector3d min_, max_;
+};
+
+}  // namespace evtol::app::flow

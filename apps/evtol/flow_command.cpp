@@ -1,0 +1,403 @@
+// evtol flow: a generic nondimensional flow case on a moving unstructured grid, run by libmgfv.
+// The case (flow_case.hpp) is read and checked as a whole, the mesh generated and checked and
+// its tags matched with the boundary conditions, all before anything is written. Then the
+// physical steps run, each solved by dual time stepping, with the VTK series, cells.csv and
+// summary.json written through an OutputDir (flow_output.hpp).
+//
+// A flow state that turns unphysical (NaN, non-positive density or pressure) stops the run: the
+// last good state is written as the last .vtu (and cells.csv when asked), summary.json says
+// status "diverged" with the message, the folder is committed so that the state can be looked
+// at, and the command exits with 1 naming the cell, its position, the step and the state.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "case_file.hpp"
+#include "commands.hpp"
+#include "flow_case.hpp"
+#include "mgfv/exact_riemann.hpp"
+#include "flow_output.hpp"
+#include "mgfv/dual_time.hpp"
+#include "mgfv/euler_operator.hpp"
+#include "mgfv/flow_error.hpp"
+#include "mgfv/mesh.hpp"
+#include "mgfv/mesh_geometry.hpp"
+#include "mgfv/mesh_quality.hpp"
+#include "mgfv/renumbering.hpp"
+#include "mgfv/topology.hpp"
+#include "output_dir.hpp"
+
+namespace evtol::app {
+namespace {
+
+using flow::FlowCase;
+
+mgfv::NodeCoords coords_of(const Eigen::Matrix3Xd& x) {
+  mgfv::NodeCoords n;
+  n.resize(static_cast<mgfv::Index>(x.cols()));
+  for (Eigen::Index i = 0; i < x.cols(); ++i) n.set(static_cast<mgfv::Index>(i), x.col(i));
+  return n;
+}
+
+struct CellsAt {
+  std::vector<double> volume;
+  Eigen::Matrix3Xd centre;
+};
+
+CellsAt cells_at(const mgfv::Mesh& mesh, const Eigen::Matrix3Xd& x) {
+  const mgfv::CellGeometry g = mgfv::cell_geometry(mesh, coords_of(x));
+  CellsAt c{g.volume, Eigen::Matrix3Xd(3, g.size())};
+  for (mgfv::Index i = 0; i < g.size(); ++i) c.centre.col(i) = g.centroid(i);
+  return c;
+}
+
+std::string join_names(const std::vector<std::string>& names) { return fmt::format("{}", fmt::join(names, ", ")); }
+
+// Every condition names a tag of the mesh and every tag of the mesh has a condition; returns the
+// conditions by tag index.
+std::vector<mgfv::BoundaryCondition> match_tags(const CaseFile& c, const FlowCase& f, const mgfv::Mesh& mesh) {
+  for (const flow::Boundary& b : f.boundaries) {
+    if (mesh.find_tag(b.tag) == mgfv::no_tag) {
+      throw c.error_at("boundary." + b.tag, fmt::format("a boundary condition for tag '{}', which the mesh lacks "
+                                                        "(the mesh's tags: {})",
+                                                        b.tag, join_names(mesh.tag_names())));
+    }
+  }
+  std::vector<mgfv::BoundaryCondition> conditions(static_cast<std::size_t>(mesh.num_tags()));
+  std::vector<std::string> missing;
+  for (mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
+    const std::string& name = mesh.tag_names()[static_cast<std::size_t>(t)];
+    bool found = false;
+    for (const flow::Boundary& b : f.boundaries) {
+      if (b.tag == name) {
+        conditions[static_cast<std::size_t>(t)] = b.condition;
+        found = true;
+      }
+    }
+    if (!found) missing.push_back(name);
+  }
+  if (!missing.empty()) {
+    throw CaseError(
+        fmt::format("{}: the mesh's boundary tag{} {} ha{} no boundary condition: add [boundary.{}] with "
+                    "kind = \"slip_wall\", \"far_field\" or \"symmetry\"",
+                    f.source, missing.size() > 1 ? "s" : "", join_names(missing), missing.size() > 1 ? "ve" : "s",
+                    missing.front()));
+  }
+  return conditions;
+}
+
+// The motion must keep every cell's volume positive; checked at a few times before the run (and
+// at every step during it).
+void check_motion(const CaseFile& c, const FlowCase& f, const mgfv::Mesh& mesh, const flow::NodeMotion& motion,
+                  int steps) {
+  if (f.motion.kind == flow::MotionKind::none) return;
+  const int samples = std::min(steps, 32);
+  for (int k = 1; k <= samples; ++k) {
+    const double t = f.end_time * k / samples;
+    const CellsAt cells = cells_at(mesh, motion.at(t));
+    const auto worst = std::min_element(cells.volume.begin(), cells.volume.end());
+    if (worst != cells.volume.end() && !(*worst > 0.0)) {
+      const auto cell = std::distance(cells.volume.begin(), worst);
+      throw c.error_at("motion.kind", fmt::format("the {} motion turns cell {} inside out by t = {:.6g} (volume {:.3e} "
+                                                  "at ({:.4g}, {:.4g}, {:.4g})); make it gentler",
+                                                  f.motion.kind_name, cell, t, *worst, cells.centre(0, cell),
+                                                  cells.centre(1, cell), cells.centre(2, cell)));
+    }
+  }
+}
+
+// A state that the inner iterations left unphysical at the end of a step.
+class Unphysical : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The first cell whose state is not physical, if any.
+std::optional<mgfv::Index> unphysical_cell(const mgfv::States& q, const mgfv::IdealGas& gas) {
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const mgfv::Conserved s = q.col(c);
+    const mgfv::Primitive w = gas.primitive(s);
+    if (!s.allFinite() || !(w.rho > 0.0) || !(w.p > 0.0)) return static_cast<mgfv::Index>(c);
+  }
+  return std::nullopt;
+}
+
+std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& cells, const mgfv::States& q, double t) {
+  const mgfv::IdealGas& gas = f.op.gas;
+  flow::ErrorNorms e;
+  e.kind = f.exact.kind_name;
+  e.time = t;
+  double volume = 0.0, l1 = 0.0, linf = 0.0;
+  const auto add = [&](Eigen::Index c, double err) {
+    const double v = cells.volume[static_cast<std::size_t>(c)];
+    volume += v;
+    l1 += v * std::abs(err);
+    linf = std::max(linf, std::abs(err));
+  };
+  switch (f.exact.kind) {
+    case flow::ExactKind::none:
+      return std::nullopt;
+    case flow::ExactKind::sod: {
+      const Eigen::Vector3d mid = f.mesh.origin + 0.5 * f.mesh.lengths;
+      const double x0 = f.mesh.origin.x(), x1 = x0 + f.mesh.lengths.x(), xd = f.exact.position;
+      const mgfv::Primitive l = flow::initial_state(f, {0.5 * (x0 + xd), mid.y(), mid.z()});
+      const mgfv::Primitive r = flow::initial_state(f, {0.5 * (xd + x1), mid.y(), mid.z()});
+      const mgfv::ExactRiemann exact({l.rho, l.u.x(), l.p}, {r.rho, r.u.x(), r.p}, gas.gamma);
+      for (Eigen::Index c = 0; c < q.cols(); ++c) {
+        const double s = t > 0.0 ? (cells.centre(0, c) - xd) / t : (cells.centre(0, c) < xd ? -1e300 : 1e300);
+        add(c, q(0, c) - exact.sample(s).rho);
+      }
+      e.values = {{"l1_rho", l1 / volume}, {"linf_rho", linf}, {"star_pressure", exact.star_pressure()}};
+      return e;
+    }
+    case flow::ExactKind::vortex: {
+      for (Eigen::Index c = 0; c < q.cols(); ++c) add(c, q(0, c) - flow::vortex_state(f, cells.centre.col(c), t).rho);
+      e.values = {{"l1_rho", l1 / volume}, {"linf_rho", linf}};
+      return e;
+    }
+    case flow::ExactKind::free_stream: {
+      const mgfv::Conserved inf = gas.conserved(f.initial);
+      double worst = 0.0;
+      for (Eigen::Index c = 0; c < q.cols(); ++c) worst = std::max(worst, (q.col(c) - inf).cwiseAbs().maxCoeff());
+      e.values = {{"max_abs_q_minus_q_inf", worst}};
+      return e;
+    }
+  }
+  return std::nullopt;
+}
+
+// A one-line progress display on a terminal, for runs longer than a couple of seconds.
+class Progress {
+ public:
+  Progress() : tty_(::isatty(::fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()) {}
+  [[nodiscard]] double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void show(int step, int steps, double t, double end) {
+    const double wall = elapsed();
+    if (!tty_ || wall < 2.0) return;
+    fmt::print(stderr, "\r\033[K  step {}/{}, t = {:.4g} of {:.4g} ({:3.0f} %), {:.0f} s elapsed", step, steps, t, end,
+               100.0 * t / end, wall);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  // Clears the line before a log line is written.
+  void clear() {
+    if (shown_) fmt::print(stderr, "\r\033[K");
+    shown_ = false;
+  }
+
+ private:
+  bool tty_;
+  std::chrono::steady_clock::time_point start_;
+  bool shown_ = false;
+};
+
+const char* stop_name(mgfv::InnerStop s) { return mgfv::to_string(s); }
+
+void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir) {
+  const auto& m = s.mesh;
+  fmt::print(
+      "\n{}: {} cells ({} tetra, {} pyramid, {} prism, {} hexa), {} of {} steps (dt {:g}) to t = {:.6g} in "
+      "{:.2f} s\n",
+      s.case_name, m.cells, m.cells_by_type[0], m.cells_by_type[1], m.cells_by_type[2], m.cells_by_type[3], s.steps,
+      s.steps_planned, s.dt, s.final_time, s.wall_time_s);
+  const auto rel = [](double a, double b) { return a != 0.0 ? (b - a) / std::abs(a) : 0.0; };
+  fmt::print("  mass      {:.12g} -> {:.12g} (relative change {:.2e})\n", s.start.mass, s.end.mass,
+             rel(s.start.mass, s.end.mass));
+  fmt::print("  energy    {:.12g} -> {:.12g} (relative change {:.2e})\n", s.start.energy, s.end.energy,
+             rel(s.start.energy, s.end.energy));
+  fmt::print("  momentum  ({:.6g}, {:.6g}, {:.6g}) -> ({:.6g}, {:.6g}, {:.6g})\n", s.start.momentum.x(),
+             s.start.momentum.y(), s.start.momentum.z(), s.end.momentum.x(), s.end.momentum.y(), s.end.momentum.z());
+  const auto& in = s.inner;
+  fmt::print(
+      "  inner iterations: mean {:.1f}, max {}; worst final residual {:.2e} (drop {:.2e}); stops: {} {}, "
+      "{} {}, {} {}\n",
+      in.mean_iterations(), in.max_iterations, in.worst_final_residual, in.worst_residual_drop, in.stops[0],
+      stop_name(mgfv::InnerStop::relative_drop), in.stops[1], stop_name(mgfv::InnerStop::absolute_floor), in.stops[2],
+      stop_name(mgfv::InnerStop::iteration_cap));
+  if (s.error) {
+    fmt::print("  error against the exact {} solution at t = {:.6g}:", s.error->kind, s.error->time);
+    for (const auto& [name, v] : s.error->values) fmt::print(" {} {:.4e}", name, v);
+    fmt::print("\n");
+  }
+  fmt::print("wrote {} (flow.pvd, {} .vtu file{}, summary.json{})\n", dir.string(), s.vtu_files,
+             s.vtu_files == 1 ? "" : "s", s.cells_csv ? ", cells.csv" : "");
+}
+
+}  // namespace
+
+int run_flow(const CommandOptions& options) {
+  if (!options.case_path) {
+    fmt::print(stderr,
+               "evtol flow: an embedded default case is not available in this build; give a case file, "
+               "e.g. examples/flow/sod.toml\n");
+    return unavailable;
+  }
+  CaseFile c = CaseFile::from_file(*options.case_path);
+  c.apply_overrides(options.overrides);
+  if (c.has("mesh.file")) {
+    fmt::print(stderr, "evtol flow: {}\n",
+               c.error_at("mesh.file",
+                          "reading mesh files (Gmsh, VTK) is not available in this build "
+                          "yet; use mesh.generator = \"box_hexahedra\", "
+                          "\"box_tetrahedra\" or \"box_mixed\"")
+                   .what());
+    return unavailable;
+  }
+  FlowCase f =
+      flow::read_flow_case(c, *options.case_path, c.table_names("boundary"));
+  const mgfv::IdealGas& gas = f.op.gas;
+
+  // The mesh: generated, renumbered, checked (the library logs the bandwidth and the report).
+  mgfv::Mesh mesh;
+  mgfv::CellRenumbering renumbering;
+  mgfv::MeshReport report;
+  try {
+    mesh = flow::generate_mesh(f.mesh);
+    if (f.mesh.renumber) renumbering = mgfv::renumber_cells(mesh);
+    report = mgfv::check_mesh(mesh);
+  } catch (const mgfv::MeshError& e) {
+    throw CaseError(fmt::format("{}: [mesh]: {}", f.source, e.what()));
+  }
+  const std::vector<mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh);
+
+  const int steps = std::max(1, static_cast<int>(std::ceil(f.end_time / f.dt - 1e-9)));
+  const flow::NodeMotion motion(f.motion, mgfv::node_positions(mesh.nodes()));
+  check_motion(c, f, mesh, motion, steps);
+
+  spdlog::info(
+      "{}: {} steps of dt {:g} to t = {:g}; order {}{}, motion {}, cfl {:g}, at most {} inner iterations, "
+      "relative drop {:g}, floor {:g}",
+      f.name, steps, f.dt, f.end_time, f.op.second_order ? 2 : 1,
+      f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), f.motion.kind_name, f.dual.cfl,
+      f.dual.max_iterations, f.dual.relative_drop, f.dual.absolute_floor);
+
+  // The initial state at the cell centroids.
+  Eigen::Matrix3Xd x_old = motion.at(0.0);
+  const CellsAt cells0 = cells_at(mesh, x_old);
+  mgfv::States q(5, mesh.num_cells());
+  for (mgfv::Index i = 0; i < mesh.num_cells(); ++i)
+    q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
+
+  flow::FlowSummary s;
+  s.case_name = f.name;
+  s.source = f.source;
+  s.mesh.generator = f.mesh.generator_name;
+  s.mesh.cells = report.cells;
+  s.mesh.nodes = report.nodes;
+  s.mesh.faces = report.faces;
+  s.mesh.boundary_faces = report.boundary_faces;
+  for (int k = 0; k < mgfv::num_cell_types; ++k)
+    s.mesh.cells_by_type[static_cast<std::size_t>(k)] = report.cells_by_type[static_cast<std::size_t>(k)];
+  s.mesh.volume_start = report.total_volume;
+  s.mesh.renumbered = renumbering.applied;
+  s.mesh.bandwidth_before = f.mesh.renumber ? renumbering.bandwidth_before : mgfv::cell_bandwidth(mesh);
+  s.mesh.bandwidth_after = f.mesh.renumber ? renumbering.bandwidth_after : s.mesh.bandwidth_before;
+  s.motion = f.motion.kind_name;
+  s.limiter = f.op.second_order ? f.limiter_name : "none (first order)";
+  s.order = f.op.second_order ? 2 : 1;
+  s.steps_planned = steps;
+  s.dt = f.dt;
+  s.end_time = f.end_time;
+  s.start = flow::totals(cells0.volume, q);
+
+  OutputDir out(options.out_dir);
+  flow::VtkSeries series(mesh);
+  series.write(out, 0, 0.0, x_old, q, gas);
+
+  mgfv::EulerOperator op(mgfv::solver_topology(mesh), conditions, f.op);
+  Progress progress;
+  const int log_every = steps <= 50 ? 1 : (steps + 19) / 20;
+  double t_old = 0.0;
+  int done = 0;
+  mgfv::States trial;
+  for (int n = 1; n <= steps; ++n) {
+    const double t_new = n == steps ? f.end_time : n * f.dt;
+    try {
+      const Eigen::Matrix3Xd x_new = motion.at(t_new);
+      op.begin_step(x_old, x_new, t_new - t_old, q);
+      const auto& vol = op.geometry().volume_new;
+      if (const auto worst = std::min_element(vol.begin(), vol.end()); worst != vol.end() && !(*worst > 0.0)) {
+        throw std::runtime_error(fmt::format("the {} motion turns cell {} inside out (volume {:.3e})",
+                                             f.motion.kind_name, std::distance(vol.begin(), worst), *worst));
+      }
+      trial = q;
+      const mgfv::InnerReport r = mgfv::solve_step(op, trial, f.dual);
+      if (const auto bad = unphysical_cell(trial, gas)) {
+        const mgfv::Conserved state = trial.col(*bad);
+        const mgfv::Primitive w = gas.primitive(state);
+        throw Unphysical(fmt::format("{} at the end of the step; velocity ({:.6g}, {:.6g}, {:.6g}), pressure {:.6g}",
+                                     mgfv::FlowError(*bad, cells_at(mesh, x_new).centre.col(*bad), state).what(),
+                                     w.u.x(), w.u.y(), w.u.z(), w.p));
+      }
+      q = trial;
+      x_old = x_new;
+      t_old = t_new;
+      done = n;
+      s.inner.add(r);
+      const bool loud = n % log_every == 0 || n == steps;
+      if (loud) progress.clear();
+      spdlog::log(loud ? spdlog::level::info : spdlog::level::debug,
+                  "step {}/{}: t = {:.6g}, {} inner iterations, residual {:.3e} -> {:.3e} (drop {:.2e}), {}", n, steps,
+                  t_new, r.iterations, r.first_residual, r.final_residual,
+                  r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, mgfv::to_string(r.stop));
+      progress.show(n, steps, t_new, f.end_time);
+      if (n % f.every == 0 || n == steps) series.write(out, n, t_new, x_old, q, gas);
+    } catch (const mgfv::FlowError& e) {
+      s.status = "diverged";
+      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}), inner iteration at the half level: {}", n, steps,
+                              t_old, t_new, e.what());
+      s.failed_step = n;
+      break;
+    } catch (const Unphysical& e) {
+      s.status = "diverged";
+      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}): {}", n, steps, t_old, t_new, e.what());
+      s.failed_step = n;
+      break;
+    } catch (const std::exception& e) {
+      s.status = "failed";
+      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}): {}", n, steps, t_old, t_new, e.what());
+      s.failed_step = n;
+      break;
+    }
+  }
+  progress.clear();
+  s.wall_time_s = progress.elapsed();
+
+  // What was reached: the last good state, written whatever happened.
+  s.steps = done;
+  s.final_time = t_old;
+  const CellsAt cells = cells_at(mesh, x_old);
+  s.end = flow::totals(cells.volume, q);
+  s.mesh.volume_end = 0.0;
+  for (double v : cells.volume) s.mesh.volume_end += v;
+  s.error = error_norms(f, cells, q, t_old);
+  if (series.last_step() != done) series.write(out, done, t_old, x_old, q, gas);
+  series.write_index(out);
+  s.vtu_files = series.files();
+  s.last_saved_step = series.last_step();
+  if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);
+  s.cells_csv = f.cells_csv;
+  flow::write_summary(s, out.file("summary.json"));
+  out.commit();
+  print_summary(s, out.final_path());
+  if (s.status != "completed") {
+    fmt::print(stderr,
+               "error: {}\n  the run stopped; the last good state (step {}, t = {:.6g}) is in {} and its "
+               "summary.json says status \"{}\"\n",
+               s.message, done, t_old, out.final_path().string(), s.status);
+    return failure;
+  }
+  return ok;
+}
+
+}  // namespace evtol::app

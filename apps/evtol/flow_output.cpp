@@ -1,0 +1,269 @@
+#include "flow_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <span>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include "json_writer.hpp"
+
+namespace evtol::app::flow {
+namespace {
+
+int vtk_type(mgfv::CellType t) {
+  switch (t) {
+    case mgfv::CellType::tetra:
+      return VTK_TETRA;
+    case mgfv::CellType::pyramid:
+      return VTK_PYRAMID;
+    case mgfv::CellType::prism:
+      return VTK_WEDGE;
+    case mgfv::CellType::hexa:
+      return VTK_HEXAHEDRON;
+  }
+  return VTK_EMPTY_CELL;
+}
+
+std::string step_file(int step) { return fmt::format("flow/step_{:06d}.vtu", step); }
+
+void write_text(const std::filesystem::path& path, std::string_view text) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+}  // namespace
+
+struct VtkSeries::Grid {
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> rho, velocity, pressure, mach, time;
+  vtkNew<vtkUnsignedCharArray> cell_type;
+};
+
+VtkSeries::VtkSeries(const mgfv::Mesh& mesh) : grid_(std::make_unique<Grid>()) {
+  Grid& g = *grid_;
+  const mgfv::Index n = mesh.num_cells();
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(n, static_cast<vtkIdType>(mesh.cell_node_indices().size()));
+  std::vector<int> types(static_cast<std::size_t>(n));
+  g.cell_type->SetName("cell_type");
+  g.cell_type->SetNumberOfTuples(n);
+  std::array<vtkIdType, 8> ids{};
+  for (mgfv::Index c = 0; c < n; ++c) {
+    const mgfv::CellType t = mesh.cell_type(c);
+    const std::span<const mgfv::Index> nodes = mesh.cell_nodes(c);
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      // VTK's wedge lists each triangle the other way round (mesh.hpp); the map is its own inverse.
+      ids[k] = t == mgfv::CellType::prism ? nodes[static_cast<std::size_t>(mgfv::vtk_wedge_to_prism[k])] : nodes[k];
+    }
+    cells->InsertNextCell(static_cast<vtkIdType>(nodes.size()), ids.data());
+    types[static_cast<std::size_t>(c)] = vtk_type(t);
+    g.cell_type->SetValue(c, static_cast<unsigned char>(t));
+  }
+  g.points->SetDataTypeToDouble();
+  g.points->SetNumberOfPoints(mesh.num_nodes());
+  g.grid->SetPoints(g.points);
+  g.grid->SetCells(types.data(), cells);
+  const auto scalar = [&](vtkDoubleArray* a, const char* name, int components) {
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(n);
+    g.grid->GetCellData()->AddArray(a);
+  };
+  scalar(g.rho, "rho", 1);
+  scalar(g.velocity, "velocity", 3);
+  scalar(g.pressure, "p", 1);
+  scalar(g.mach, "Mach", 1);
+  g.grid->GetCellData()->AddArray(g.cell_type);
+  g.time->SetName("TimeValue");
+  g.time->SetNumberOfTuples(1);
+  g.grid->GetFieldData()->AddArray(g.time);
+}
+
+VtkSeries::~VtkSeries() = default;
+
+void VtkSeries::write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
+                      const mgfv::IdealGas& gas) {
+  Grid& g = *grid_;
+  for (Eigen::Index i = 0; i < nodes.cols(); ++i) g.points->SetPoint(i, nodes(0, i), nodes(1, i), nodes(2, i));
+  g.points->Modified();
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const mgfv::Primitive w = gas.primitive(q.col(c));
+    g.rho->SetValue(c, w.rho);
+    g.velocity->SetTuple3(c, w.u.x(), w.u.y(), w.u.z());
+    g.pressure->SetValue(c, w.p);
+    g.mach->SetValue(c, w.u.norm() / std::sqrt(gas.gamma * w.p / w.rho));
+  }
+  g.time->SetValue(0, t);
+  for (vtkDataArray* a : {static_cast<vtkDataArray*>(g.rho), static_cast<vtkDataArray*>(g.velocity),
+                          static_cast<vtkDataArray*>(g.pressure), static_cast<vtkDataArray*>(g.mach),
+                          static_cast<vtkDataArray*>(g.time)}) {
+    a->Modified();
+  }
+  const std::filesystem::path path = out.file(step_file(step));
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(path.string().c_str());
+  writer->SetInputData(g.grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("could not write " + path.string());
+  written_.emplace_back(step, t);
+}
+
+void VtkSeries::write_index(const OutputDir& out) const {
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b),
+                 "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                 "  <Collection>\n");
+  for (const auto& [step, t] : written_) {
+    fmt::format_to(std::back_inserter(b), "    <DataSet timestep=\"{:.17g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", t,
+                   step_file(step));
+  }
+  fmt::format_to(std::back_inserter(b), "  </Collection>\n</VTKFile>\n");
+  write_text(out.file("flow.pvd"), std::string_view(b.data(), b.size()));
+}
+
+void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& centres, const mgfv::States& q,
+                     const mgfv::IdealGas& gas) {
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b), "x,y,z,rho,u,v,w,p\n");
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const mgfv::Primitive w = gas.primitive(q.col(c));
+    fmt::format_to(std::back_inserter(b), "{:.10g},{:.10g},{:.10g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n",
+                   centres(0, c), centres(1, c), centres(2, c), w.rho, w.u.x(), w.u.y(), w.u.z(), w.p);
+  }
+  write_text(path, std::string_view(b.data(), b.size()));
+}
+
+Totals totals(const std::vector<double>& volumes, const mgfv::States& q) {
+  Totals t;
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const double v = volumes[static_cast<std::size_t>(c)];
+    t.mass += v * q(0, c);
+    t.momentum += v * q.block<3, 1>(1, c);
+    t.energy += v * q(4, c);
+  }
+  return t;
+}
+
+void InnerStatistics::add(const mgfv::InnerReport& r) {
+  ++steps;
+  iterations += r.iterations;
+  max_iterations = std::max(max_iterations, r.iterations);
+  worst_final_residual = std::max(worst_final_residual, r.final_residual);
+  if (r.first_residual > 0.0) worst_residual_drop = std::max(worst_residual_drop, r.final_residual / r.first_residual);
+  ++stops[static_cast<std::size_t>(r.stop)];
+}
+
+namespace {
+
+double relative_change(double start, double end) {
+  return start != 0.0 ? (end - start) / std::abs(start) : std::numeric_limits<double>::quiet_NaN();
+}
+
+void write_totals(JsonWriter& j, const Totals& t) {
+  j.begin_object();
+  j.key("mass").value(t.mass);
+  j.key("momentum").array({t.momentum.x(), t.momentum.y(), t.momentum.z()});
+  j.key("energy").value(t.energy);
+  j.end_object();
+}
+
+}  // namespace
+
+void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("case").value(s.case_name).key("source").value(s.source);
+  j.key("status").value(s.status);
+  if (!s.message.empty()) j.key("message").value(s.message);
+  if (s.failed_step) j.key("failed_step").value(*s.failed_step);
+
+  const MeshInfo& m = s.mesh;
+  j.key("mesh").begin_object();
+  j.key("generator").value(m.generator);
+  j.key("cells").value(m.cells).key("nodes").value(m.nodes).key("faces").value(m.faces);
+  j.key("boundary_faces").value(m.boundary_faces);
+  j.key("cells_by_type").begin_object();
+  j.key("tetra").value(m.cells_by_type[0]).key("pyramid").value(m.cells_by_type[1]);
+  j.key("prism").value(m.cells_by_type[2]).key("hexa").value(m.cells_by_type[3]);
+  j.end_object();
+  j.key("volume_start").value(m.volume_start).key("volume_end").value(m.volume_end);
+  j.key("renumbered").value(m.renumbered);
+  j.key("bandwidth_before").value(m.bandwidth_before).key("bandwidth_after").value(m.bandwidth_after);
+  j.end_object();
+
+  j.key("cells").value(m.cells);
+  j.key("motion").value(s.motion).key("order").value(s.order).key("limiter").value(s.limiter);
+  j.key("steps").value(s.steps).key("steps_planned").value(s.steps_planned);
+  j.key("dt").value(s.dt).key("end_time").value(s.end_time).key("final_time").value(s.final_time);
+
+  j.key("totals").begin_object();
+  j.key("start");
+  write_totals(j, s.start);
+  j.key("end");
+  write_totals(j, s.end);
+  j.key("relative_change").begin_object();
+  j.key("mass").value(relative_change(s.start.mass, s.end.mass));
+  // Momentum: the change of each component over |momentum at the start| (null when that is 0).
+  const double p0 = s.start.momentum.norm();
+  const Eigen::Vector3d dp = s.end.momentum - s.start.momentum;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  j.key("momentum")
+      .array(p0 > 0.0 ? std::vector<double>{dp.x() / p0, dp.y() / p0, dp.z() / p0}
+                      : std::vector<double>{nan, nan, nan});
+  j.key("energy").value(relative_change(s.start.energy, s.end.energy));
+  j.end_object();
+  j.key("momentum_change").array({dp.x(), dp.y(), dp.z()});
+  j.end_object();
+
+  const InnerStatistics& in = s.inner;
+  j.key("inner_iterations").begin_object();
+  j.key("mean").value(in.mean_iterations()).key("max").value(in.max_iterations);
+  j.key("total").value(in.iterations);
+  j.key("worst_final_residual").value(in.worst_final_residual);
+  j.key("worst_residual_drop").value(in.worst_residual_drop);
+  j.key("stops").begin_object();
+  j.key("relative_drop").value(in.stops[static_cast<std::size_t>(mgfv::InnerStop::relative_drop)]);
+  j.key("absolute_floor").value(in.stops[static_cast<std::size_t>(mgfv::InnerStop::absolute_floor)]);
+  j.key("iteration_cap").value(in.stops[static_cast<std::size_t>(mgfv::InnerStop::iteration_cap)]);
+  j.end_object();
+  j.end_object();
+
+  j.key("error");
+  if (s.error) {
+    j.begin_object();
+    j.key("kind").value(s.error->kind).key("time").value(s.error->time);
+    for (const auto& [name, v] : s.error->values) j.key(name).value(v);
+    j.end_object();
+  } else {
+    j.null();
+  }
+
+  j.key("outputs").begin_object();
+  j.key("vtu_files").value(s.vtu_files).key("last_saved_step").value(s.last_saved_step);
+  j.key("cells_csv").value(s.cells_csv);
+  j.end_object();
+  j.key("wall_time_s").value(s.wall_time_s);
+  j.end_object();
+  write_text(path, j.str());
+}
+
+}  // namespace evtol::app::flow

@@ -1,0 +1,111 @@
+#pragma once
+// What `evtol flow` writes: a VTK time series (flow/step_NNNNNN.vtu per saved step, indexed by
+// flow.pvd, readable by ParaView), cells.csv at the end on request, and summary.json.
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mgfv/dual_time.hpp"
+#include "mgfv/euler_operator.hpp"
+#include "mgfv/ideal_gas.hpp"
+#include "mgfv/mesh.hpp"
+#include "output_dir.hpp"
+
+namespace evtol::app::flow {
+
+/// The cells of a mesh as a VTK unstructured grid, one .vtu per saved step: the node positions
+/// at that time and the cell data rho, velocity (3 components), p, Mach and cell_type (0 tetra,
+/// 1 pyramid, 2 prism, 3 hexa, as mgfv::CellType). Prisms are written as VTK_WEDGE through
+/// mgfv::vtk_wedge_to_prism.
+class VtkSeries {
+ public:
+  explicit VtkSeries(const mgfv::Mesh& mesh);
+  ~VtkSeries();
+  VtkSeries(const VtkSeries&) = delete;
+  VtkSeries& operator=(const VtkSeries&) = delete;
+
+  /// Writes flow/step_<step>.vtu (six digits) into `out`.
+  void write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
+             const mgfv::IdealGas& gas);
+  /// Writes the index of the files written so far, flow.pvd.
+  void write_index(const OutputDir& out) const;
+
+  [[nodiscard]] int files() const { return static_cast<int>(written_.size()); }
+  /// The step of the last file written, -1 before the first.
+  [[nodiscard]] int last_step() const { return written_.empty() ? -1 : written_.back().first; }
+
+ private:
+  struct Grid;
+  std::unique_ptr<Grid> grid_;
+  std::vector<std::pair<int, double>> written_;  // (step, t)
+};
+
+/// cells.csv: x, y, z (cell centroid), rho, u, v, w, p per cell.
+void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& centres, const mgfv::States& q,
+                     const mgfv::IdealGas& gas);
+
+/// Volume integrals of the conserved variables.
+struct Totals {
+  double mass = 0.0;
+  Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
+  double energy = 0.0;
+};
+[[nodiscard]] Totals totals(const std::vector<double>& volumes, const mgfv::States& q);
+
+/// The inner (pseudo-time) iterations over the run.
+struct InnerStatistics {
+  int steps = 0;
+  long long iterations = 0;
+  int max_iterations = 0;
+  double worst_final_residual = 0.0;  // largest final RMS residual of a step
+  double worst_residual_drop = 0.0;   // largest final / first residual of a step
+  std::array<int, 3> stops{};         // by mgfv::InnerStop
+  void add(const mgfv::InnerReport& r);
+  [[nodiscard]] double mean_iterations() const { return steps > 0 ? static_cast<double>(iterations) / steps : 0.0; }
+};
+
+/// Error norms against an exact solution at a time.
+struct ErrorNorms {
+  std::string kind;
+  double time = 0.0;
+  std::vector<std::pair<std::string, double>> values;
+};
+
+struct MeshInfo {
+  std::string generator;
+  int cells = 0, nodes = 0, faces = 0, boundary_faces = 0;
+  std::array<int, mgfv::num_cell_types> cells_by_type{};
+  double volume_start = 0.0, volume_end = 0.0;
+  bool renumbered = false;
+  int bandwidth_before = 0, bandwidth_after = 0;
+};
+
+struct FlowSummary {
+  std::string case_name, source;
+  std::string status = "completed";  // or "diverged", "failed"
+  std::string message;               // what went wrong, when it did
+  MeshInfo mesh;
+  std::string motion, limiter;
+  int order = 2;
+  int steps_planned = 0;
+  int steps = 0;  // physical steps completed
+  double dt = 0.0, end_time = 0.0, final_time = 0.0;
+  std::optional<int> failed_step;
+  Totals start, end;
+  InnerStatistics inner;
+  std::optional<ErrorNorms> error;
+  int vtu_files = 0;
+  int last_saved_step = -1;
+  bool cells_csv = false;
+  double wall_time_s = 0.0;
+};
+
+void write_summary(const FlowSummary& s, const std::filesystem::path& path);
+
+}  // namespace evtol::app::flow
