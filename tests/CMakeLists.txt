@@ -18,6 +18,34 @@ function(evtol_catch_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# evtol_cli_test(<name> CODE <n> [REGEX <re>] [OUT <dir>] [FILES ...] ARGS ...): runs `evtol ARGS`
+# through tests/app/run_expect.cmake and checks the exit code, the output and the files left in
+# OUT. The calling folder may set EVTOL_CLI_PREFIX (the test name's prefix, default "cli") and
+# EVTOL_CLI_PROPERTIES (more test properties).
+function(evtol_cli_test name)
+  cmake_parse_arguments(ARG "" "CODE;REGEX;OUT" "FILES;ARGS" ${ARGN})
+  set(defs -DEXPECT_CODE=${ARG_CODE})
+  if(DEFINED ARG_REGEX)
+    list(APPEND defs "-DEXPECT_REGEX=${ARG_REGEX}")
+  endif()
+  if(DEFINED ARG_OUT)
+    list(APPEND defs -DOUT_DIR=${ARG_OUT})
+  endif()
+  # Lists travel to the script with '|' between their elements.
+  if(ARG_FILES)
+    string(REPLACE ";" "|" files "${ARG_FILES}")
+    list(APPEND defs "-DEXPECT_FILES=${files}")
+  endif()
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:evtol_app>;${ARG_ARGS}")
+  set(prefix cli)
+  if(DEFINED EVTOL_CLI_PREFIX)
+    set(prefix ${EVTOL_CLI_PREFIX})
+  endif()
+  add_test(NAME "${prefix}: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
+           -P ${PROJECT_SOURCE_DIR}/tests/app/run_expect.cmake)
+  set_tests_properties("${prefix}: ${name}" PROPERTIES LABELS unit ${EVTOL_CLI_PROPERTIES})
+endfunction()
+
 add_subdirectory(rigid)
 add_subdirectory(control)
 add_subdirectory(mgfv)

@@ -3,32 +3,11 @@
 evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp gmsh_mesh_reader_test.cpp
                  LIBS evtol_app_core Gmsh::Gmsh LABELS unit)
 
-set(_run ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
-set(_evtol $<TARGET_FILE:evtol_app>)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# evtol_cli_test(<name> CODE <n> [REGEX <re>] [OUT <dir>] [FILES ...] ARGS ...)
-function(evtol_cli_test name)
-  cmake_parse_arguments(ARG "" "CODE;REGEX;OUT" "FILES;ARGS" ${ARGN})
-  set(defs -DEXPECT_CODE=${ARG_CODE})
-  if(DEFINED ARG_REGEX)
-    list(APPEND defs "-DEXPECT_REGEX=${ARG_REGEX}")
-  endif()
-  if(DEFINED ARG_OUT)
-    list(APPEND defs -DOUT_DIR=${ARG_OUT})
-  endif()
-  # Lists travel to the script with '|' between their elements.
-  if(ARG_FILES)
-    string(REPLACE ";" "|" files "${ARG_FILES}")
-    list(APPEND defs "-DEXPECT_FILES=${files}")
-  endif()
-  string(REPLACE ";" "|" cmd "${_evtol};${ARG_ARGS}")
-  add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
-  # One VTK render at a time on the shared virtual display.
-  set_tests_properties("cli: ${name}" PROPERTIES LABELS unit RESOURCE_LOCK display)
-endfunction()
+# One VTK render at a time on the shared virtual display.
+set(EVTOL_CLI_PROPERTIES RESOURCE_LOCK display)
 
 evtol_cli_test(help CODE 0 REGEX "tune" ARGS --help)
 foreach(cmd fly tune mesh flow)

@@ -3,82 +3,64 @@
 # that turns unphysical exits 1 and keeps its last good state. Same runner as tests/app.
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(_examples ${PROJECT_SOURCE_DIR}/examples/flow)
-set(_evtol $<TARGET_FILE:evtol_app>)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# evtol_flow_test(<name> CODE <n> [REGEX <re>] [OUT <dir>] [FILES ...] ARGS ...): as tests/app's
-# evtol_cli_test (run_expect.cmake), without the display lock (nothing is rendered). One OpenMP
-# thread per test, so that tests running side by side do not oversubscribe the cores.
-function(evtol_flow_test name)
-  cmake_parse_arguments(ARG "" "CODE;REGEX;OUT" "FILES;ARGS" ${ARGN})
-  set(defs -DEXPECT_CODE=${ARG_CODE})
-  if(DEFINED ARG_REGEX)
-    list(APPEND defs "-DEXPECT_REGEX=${ARG_REGEX}")
-  endif()
-  if(DEFINED ARG_OUT)
-    list(APPEND defs -DOUT_DIR=${ARG_OUT})
-  endif()
-  if(ARG_FILES)
-    string(REPLACE ";" "|" files "${ARG_FILES}")
-    list(APPEND defs "-DEXPECT_FILES=${files}")
-  endif()
-  string(REPLACE ";" "|" cmd "${_evtol};${ARG_ARGS}")
-  add_test(NAME "flow cli: ${name}" COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs}
-           -P ${PROJECT_SOURCE_DIR}/tests/app/run_expect.cmake)
-  set_tests_properties("flow cli: ${name}" PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
-endfunction()
+# The display lock is not needed (nothing is rendered); one OpenMP thread per test, so that tests
+# running side by side do not oversubscribe the cores.
+set(EVTOL_CLI_PREFIX "flow cli")
+set(EVTOL_CLI_PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The examples, a few steps each.
-evtol_flow_test("sod writes the series, summary and cells.csv" CODE 0 OUT ${_work}/sod
+evtol_cli_test("sod writes the series, summary and cells.csv" CODE 0 OUT ${_work}/sod
                 FILES flow.pvd flow/step_000000.vtu flow/step_000010.vtu summary.json cells.csv
                 REGEX "l1_rho [0-9.]+e-0[23]"
                 ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --out ${_work}/sod)
-evtol_flow_test("piston runs" CODE 0 OUT ${_work}/piston
+evtol_cli_test("piston runs" CODE 0 OUT ${_work}/piston
                 FILES flow.pvd flow/step_000000.vtu flow/step_000010.vtu summary.json cells.csv
                 ARGS flow ${_examples}/piston.toml --set time.end_time=0.02 --out ${_work}/piston)
-evtol_flow_test("vortex runs" CODE 0 OUT ${_work}/vortex
+evtol_cli_test("vortex runs" CODE 0 OUT ${_work}/vortex
                 FILES flow.pvd flow/step_000000.vtu flow/step_000002.vtu summary.json
                 REGEX "exact vortex solution"
                 ARGS flow ${_examples}/vortex.toml --set time.end_time=0.2 --out ${_work}/vortex)
-evtol_flow_test("vortex writes cells.csv on request" CODE 0 OUT ${_work}/vortex-csv FILES cells.csv summary.json
+evtol_cli_test("vortex writes cells.csv on request" CODE 0 OUT ${_work}/vortex-csv FILES cells.csv summary.json
                 ARGS flow ${_examples}/vortex.toml --set time.end_time=0.1 --set output.cells_csv=true
                      --out ${_work}/vortex-csv)
 # The whole case (50 steps, well under a second): the uniform flow stays uniform to 1e-12.
-evtol_flow_test("free stream on a deforming grid stays uniform" CODE 0 OUT ${_work}/free-stream
+evtol_cli_test("free stream on a deforming grid stays uniform" CODE 0 OUT ${_work}/free-stream
                 FILES flow.pvd flow/step_000000.vtu flow/step_000050.vtu summary.json
                 REGEX "max_abs_q_minus_q_inf (0\\.0000e\\+00|[0-9]\\.[0-9]+e-(1[3-9]|[2-9][0-9]))"
                 ARGS flow ${_examples}/free_stream_deforming.toml --out ${_work}/free-stream)
-evtol_flow_test("mixed cells on a deforming grid" CODE 0 OUT ${_work}/mixed
+evtol_cli_test("mixed cells on a deforming grid" CODE 0 OUT ${_work}/mixed
                 FILES flow.pvd flow/step_000005.vtu summary.json
                 ARGS flow ${_examples}/free_stream_deforming.toml --set mesh.generator=box_mixed
                      --set mesh.cells=[4,3,3] --set time.end_time=0.1 --out ${_work}/mixed)
 
 # Bad input: exit 2, nothing written.
-evtol_flow_test("refuses a condition for a tag the mesh lacks" CODE 2 OUT ${_work}/bad-tag
+evtol_cli_test("refuses a condition for a tag the mesh lacks" CODE 2 OUT ${_work}/bad-tag
                 REGEX "unknown_tag\\.toml:4: key 'boundary\\.wing': a boundary condition for tag 'wing', which the mesh lacks"
                 ARGS flow ${_cases}/unknown_tag.toml --out ${_work}/bad-tag)
-evtol_flow_test("refuses a --set condition for a tag the mesh lacks" CODE 2 OUT ${_work}/bad-tag2
+evtol_cli_test("refuses a --set condition for a tag the mesh lacks" CODE 2 OUT ${_work}/bad-tag2
                 REGEX "tag 'rotor', which the mesh lacks"
                 ARGS flow ${_examples}/sod.toml --set boundary.rotor.kind=slip_wall --out ${_work}/bad-tag2)
-evtol_flow_test("refuses a mesh tag without a condition" CODE 2 OUT ${_work}/bad-missing
+evtol_cli_test("refuses a mesh tag without a condition" CODE 2 OUT ${_work}/bad-missing
                 REGEX "missing_condition\\.toml: the mesh's boundary tag zmax has no boundary condition"
                 ARGS flow ${_cases}/missing_condition.toml --out ${_work}/bad-missing)
-evtol_flow_test("refuses an unknown key with its line" CODE 2 OUT ${_work}/bad-key
+evtol_cli_test("refuses an unknown key with its line" CODE 2 OUT ${_work}/bad-key
                 REGEX "unknown_key\\.toml:5: unknown key 'solver\\.limitter' \\(expected one of: [a-z_, ]*limiter"
                 ARGS flow ${_cases}/unknown_key.toml --out ${_work}/bad-key)
-evtol_flow_test("refuses an array of region tables" CODE 2 OUT ${_work}/bad-regions
+evtol_cli_test("refuses an array of region tables" CODE 2 OUT ${_work}/bad-regions
                 REGEX "array_regions\\.toml:8: key 'initial\\.region': expected numbered tables \\[initial\\.region\\.1\\]"
                 ARGS flow ${_cases}/array_regions.toml --out ${_work}/bad-regions)
-evtol_flow_test("refuses a bad value" CODE 2 OUT ${_work}/bad-value
+evtol_cli_test("refuses a bad value" CODE 2 OUT ${_work}/bad-value
                 REGEX "--set solver\\.limiter=minmod: key 'solver\\.limiter': expected one of"
                 ARGS flow ${_examples}/sod.toml --set solver.limiter=minmod --out ${_work}/bad-value)
-evtol_flow_test("refuses a piston that would reach the far wall" CODE 2 OUT ${_work}/bad-piston
+evtol_cli_test("refuses a piston that would reach the far wall" CODE 2 OUT ${_work}/bad-piston
                 REGEX "the piston reaches the xmax end"
                 ARGS flow ${_examples}/piston.toml --set motion.speed=4 --out ${_work}/bad-piston)
-evtol_flow_test("refuses a motion that folds cells" CODE 2 OUT ${_work}/bad-motion
+evtol_cli_test("refuses a motion that folds cells" CODE 2 OUT ${_work}/bad-motion
                 REGEX "turns cell [0-9]+ inside out"
                 ARGS flow ${_examples}/free_stream_deforming.toml --set motion.amplitude=0.5 --out ${_work}/bad-motion)
-evtol_flow_test("mesh files are not available yet" CODE 3 OUT ${_work}/mesh-file
+evtol_cli_test("mesh files are not available yet" CODE 3 OUT ${_work}/mesh-file
                 REGEX "reading mesh files \\(Gmsh, VTK\\) is not available in this build"
                 ARGS flow ${_examples}/sod.toml --set mesh.file=wing.msh --out ${_work}/mesh-file)
 
@@ -86,7 +68,7 @@ evtol_flow_test("mesh files are not available yet" CODE 3 OUT ${_work}/mesh-file
 # the state; the folder is committed with the last good state and summary.json says "diverged".
 set(_diverged ${_work}/diverged)
 add_test(NAME "flow cli: diverged run, clean" COMMAND ${CMAKE_COMMAND} -E rm -rf ${_diverged})
-evtol_flow_test("diverged run exits 1 naming the cell, position, step and state" CODE 1
+evtol_cli_test("diverged run exits 1 naming the cell, position, step and state" CODE 1
                 REGEX "error: step 1 of 2 \\(t = 0 -> 0\\.1\\)[^:]*: unphysical flow state in cell [0-9]+ at \\([-+0-9.e, ]+\\): rho [-+0-9.e]+, momentum \\([-+0-9.e, ]+\\), energy [-+0-9.e]+.*last good state \\(step 0, t = 0\\)"
                 ARGS flow ${_examples}/sod.toml --set time.dt=0.1 --out ${_diverged})
 add_test(NAME "flow cli: diverged run keeps the last good state" COMMAND ${CMAKE_COMMAND} -E cat ${_diverged}/summary.json)
