@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
@@ -72,15 +73,12 @@ void EulerOperator::half_level_primitives(const States& q) {
   }
 }
 
-void EulerOperator::gradients_and_limiters() {
+void EulerOperator::green_gauss_gradients() {
   const std::int32_t n = topology_.cells, nf = topology_.faces();
   const auto& t = topology_;
   const auto& g = geometry_;
-  grad_.setZero(15, n);
-  psi_.setOnes(5, n);
-  if (!settings_.second_order) return;
-  // Green–Gauss at the half level, with the mean area vectors (which close for every cell, so
-  // a uniform field has exactly zero gradient). Face values first, then each cell gathers.
+  // At the half level, with the mean area vectors (which close for every cell, so a uniform
+  // field has exactly zero gradient). Face values first, then each cell gathers.
   face_work_.resize(5, nf);
 #pragma omp parallel for schedule(static)
   for (std::int32_t f = 0; f < nf; ++f) {
@@ -97,6 +95,55 @@ void EulerOperator::gradients_and_limiters() {
     }
     grad_.col(c) = sum / g.volume_half[c];
   }
+}
+
+void EulerOperator::least_squares_gradients() {
+  const std::int32_t n = topology_.cells;
+  const auto& t = topology_;
+  const auto& g = geometry_;
+  // Each cell fits its gradient to the differences to its neighbours, weights 1/|d|^2; a
+  // boundary face contributes the cell's mirror image in the face plane: the cell's own state at
+  // a far field, the state with its velocity relative to the face mirrored at a wall or
+  // symmetry plane (the ghost of boundary_state). A uniform flow gets exactly zero gradient
+  // where no wall turns it.
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 5> b = Eigen::Matrix<double, 3, 5>::Zero();
+    for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) {
+      const std::int32_t f = t.cell_faces[k];
+      const std::int32_t other = t.owner[f] == c ? t.neighbour[f] : t.owner[f];
+      Eigen::Vector3d d;
+      Vec5 dw = Vec5::Zero();
+      if (other >= 0) {
+        d = g.cell_centre.col(other) - g.cell_centre.col(c);
+        dw = w_.col(other) - w_.col(c);
+      } else {
+        if (area_[f] == 0.0) continue;
+        const Eigen::Vector3d nn = unit_.col(f);  // out of c, the owner of a boundary face
+        d = 2.0 * (g.face_centre.col(f) - g.cell_centre.col(c)).dot(nn) * nn;
+        if (conditions_[t.boundary_tag[f]].kind != BoundaryKind::far_field) {
+          dw.segment<3>(1) = -2.0 * (w_.col(c).segment<3>(1).dot(nn) - vgn_[f]) * nn;
+        }
+      }
+      const double weight = 1.0 / d.squaredNorm();
+      m += weight * d * d.transpose();
+      b += weight * d * dw.transpose();
+    }
+    const Eigen::Matrix<double, 3, 5> gradient = m.ldlt().solve(b);
+    for (int d = 0; d < 3; ++d) grad_.block<5, 1>(5 * d, c) = gradient.row(d).transpose();
+  }
+}
+
+void EulerOperator::gradients_and_limiters() {
+  const std::int32_t n = topology_.cells;
+  const auto& t = topology_;
+  const auto& g = geometry_;
+  grad_.setZero(15, n);
+  psi_.setOnes(5, n);
+  if (!settings_.second_order) return;
+  if (settings_.gradient == Gradient::least_squares) least_squares_gradients();
+  else green_gauss_gradients();
   if (settings_.limiter == Limiter::none) return;
 
   // Neighbour extremes (0 included) and the limiter, the smallest over the cell's faces.

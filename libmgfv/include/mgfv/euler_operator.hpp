@@ -38,10 +38,19 @@ struct BoundaryCondition {
   Primitive far{};  // the far-field state (far_field only)
 };
 
+/// How MUSCL gets its cell gradients.
+enum class Gradient {
+  green_gauss,    // the paper's: face values (w_i + w_j)/2 with the mean area vectors; exact for
+                  // linear fields on hexahedra, not on skewed cells (tetrahedra: first order)
+  least_squares,  // inverse-distance-squared weighted least squares: exact for linear fields on
+                  // any mesh
+};
+
 struct OperatorSettings {
   IdealGas gas{};
   RoeSettings roe{};
   bool second_order = true;                      // MUSCL on primitive variables
+  Gradient gradient = Gradient::green_gauss;
   Limiter limiter = Limiter::van_leer_recast;    // for second_order
   double venkatakrishnan_k = 5.0;                // eps^2 = (K dx)^3
 };
@@ -82,6 +91,8 @@ class EulerOperator {
  private:
   void half_level_primitives(const States& q);
   void gradients_and_limiters();
+  void green_gauss_gradients();
+  void least_squares_gradients();
   [[nodiscard]] Primitive reconstruct(std::int32_t cell, std::int32_t face) const;
   [[nodiscard]] Primitive boundary_state(const Primitive& inside, const BoundaryCondition& bc, const Eigen::Vector3d& n,
                                          double vgn, bool& use_physical_flux) const;
