@@ -42,6 +42,7 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   geometry_ = step_geometry(topology_, old_nodes, new_nodes);
   dt_ = dt;
   q_old_ = q_old;
+  fluxes_ready_ = false;
   const std::int32_t nf = topology_.faces();
   area_.assign(static_cast<std::size_t>(nf), 0.0);
   vgn_.assign(static_cast<std::size_t>(nf), 0.0);
@@ -215,6 +216,7 @@ Primitive EulerOperator::boundary_state(const Primitive& in, const BoundaryCondi
 }
 
 void EulerOperator::residual(const States& q, States& r) {
+  fluxes_ready_ = false;
   half_level_primitives(q);
   gradients_and_limiters();
   const auto& t = topology_;
@@ -251,6 +253,7 @@ void EulerOperator::residual(const States& q, States& r) {
     }
     r.col(c) = sum / g.volume_new[c] - dt_ * source_.col(c);
   }
+  fluxes_ready_ = true;
 }
 
 void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const {
@@ -274,15 +277,15 @@ void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<d
   }
 }
 
-EulerOperator::Loads EulerOperator::wall_loads(const States& q, int tag, const Eigen::Vector3d& centre) const {
+EulerOperator::Loads EulerOperator::wall_loads(int tag, const Eigen::Vector3d& centre) const {
+  if (!fluxes_ready_) throw std::logic_error("EulerOperator::wall_loads: no residual has been evaluated this step");
   Loads loads;
   for (std::int32_t f = 0; f < topology_.faces(); ++f) {
     if (topology_.boundary_tag[f] != tag) continue;
-    const std::int32_t o = topology_.owner[f];
-    const double p = settings_.gas.pressure(0.5 * (q_old_.col(o) + q.col(o)));
-    const Eigen::Vector3d force = p * geometry_.mean_area.col(f);
+    const Eigen::Vector3d force = face_work_.col(f).segment<3>(1) / dt_;
     loads.force += force;
     loads.moment += (geometry_.face_centre.col(f) - centre).cross(force);
+    loads.work -= face_work_(4, f);
   }
   return loads;
 }

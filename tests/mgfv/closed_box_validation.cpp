@@ -8,10 +8,9 @@
 // driven to round-off the totals themselves stay put (b). When the box moves rigidly (c) the
 // walls still let no mass through, but they do work on the gas: the energy component of the
 // wall fluxes, which the test evaluates face by face from the public geometry and Roe flux
-// exactly as the operator does (first order, where the face state is the cell state). The
-// second-order operator reconstructs its face states internally and the public API gives no
-// boundary fluxes, so there only the mass identity is asserted; the wall work is what the
-// energy identity leaves (reported).
+// exactly as the operator does (first order, where the face state is the cell state). At both
+// orders the energy identity is closed by the work that EulerOperator::wall_loads reports from
+// the fluxes of the last residual.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -223,7 +222,7 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
   inner.max_iterations = 4;  // unconverged on purpose, as above
   const double dt = 0.02;    // 100 steps: the box turns 3 rad and travels 0.75
   double worst_mass = 0.0, worst_energy = 0.0, largest_wall_mass = 0.0, worst_energy_vs_momentum = 0.0;
-  double worst_loads_vs_flux = 0.0, last_loads_vs_flux = 0.0;
+  double worst_loads_vs_flux = 0.0, last_loads_vs_flux = 0.0, worst_loads_work = 0.0;
   double work = 0.0, work_from_identity = 0.0, start_energy = 0.0;
   for (int step = 0; step < 100; ++step) {
     op.begin_step(rigidly_moved(x0, step * dt), rigidly_moved(x0, (step + 1) * dt), dt, q);
@@ -239,6 +238,10 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
     // What the residual identity leaves for the walls: the work they did on the gas this step.
     const double identity_work = after.energy - before.energy - rv.energy;
     work_from_identity += identity_work;
+    // The work wall_loads reports (from the fluxes of that last residual) closes it, at either order.
+    double loads_work = 0.0;
+    for (int tag = 0; tag < 6; ++tag) loads_work += op.wall_loads(tag, Eigen::Vector3d::Zero()).work;
+    worst_loads_work = std::max(worst_loads_work, std::abs(loads_work - identity_work) / after.energy);
     if (!second_order) {
       // The face state of a first-order operator is the cell's half-level state, so the wall
       // fluxes can be evaluated here exactly as the operator does: their energy is the work
@@ -248,10 +251,9 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
       worst_energy = std::max(worst_energy, std::abs(identity_work + wall.sum.energy) / after.energy);
       largest_wall_mass = std::max(largest_wall_mass, std::abs(wall.sum.mass) / after.mass);
       worst_energy_vs_momentum = std::max(worst_energy_vs_momentum, wall.worst_energy_vs_momentum);
-      // For information: the force wall_loads reports for each wall (cell pressures) against
-      // the force its fluxes exert (the Riemann pressure p*).
+      // wall_loads reports the force of the same fluxes (the Riemann pressure p*).
       for (int tag = 0; tag < 6; ++tag) {
-        const Eigen::Vector3d loads = op.wall_loads(q, tag, Eigen::Vector3d::Zero()).force;
+        const Eigen::Vector3d loads = op.wall_loads(tag, Eigen::Vector3d::Zero()).force;
         const Eigen::Vector3d& flux = wall.force[static_cast<std::size_t>(tag)];
         const double d = (loads - flux).norm() / flux.norm();
         worst_loads_vs_flux = std::max(worst_loads_vs_flux, d);
@@ -263,6 +265,8 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
   INFO("work of the walls over the run by the residual identity, relative to the energy: "
        << work_from_identity / start_energy);
   CHECK(worst_mass <= 1e-12);
+  INFO("energy identity closed by the work of wall_loads, worst per-step residue " << worst_loads_work);
+  CHECK(worst_loads_work <= 1e-12);
   if (!second_order) {
     INFO("... and by the energy of the wall fluxes: " << work / start_energy);
     INFO("worst per-step energy residue with the wall work " << worst_energy << "; wall mass flux at most "
@@ -270,6 +274,7 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
     INFO("wall energy flux against (momentum flux . n) v_gn, worst face: " << worst_energy_vs_momentum);
     INFO("force of a wall by wall_loads against that of its fluxes, worst relative difference: "
          << worst_loads_vs_flux << " (last step " << last_loads_vs_flux << ")");
+    CHECK(worst_loads_vs_flux <= 1e-12);
     CHECK(worst_energy <= 1e-12);
     CHECK(worst_energy_vs_momentum <= 1e-12);
     CHECK(largest_wall_mass <= 1e-12);

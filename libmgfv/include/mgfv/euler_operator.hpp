@@ -72,13 +72,17 @@ class EulerOperator {
   /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
   void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
 
-  /// Pressure force and moment about `centre` on the faces of a boundary tag, at the half level
-  /// of q (the force the fluid exerts on the wall, along the outward normal of the fluid).
+  /// What the fluid exerts on the faces of a boundary tag over the step, from the fluxes of the
+  /// last residual() (the fluxes the update uses, so the balance closes): the force and its
+  /// moment about `centre` (the momentum flux through the faces per unit time, along the
+  /// fluid's outward normal), and the work the moving faces did on the fluid during the step
+  /// (minus the energy flux through them). Throws std::logic_error before the first residual().
   struct Loads {
     Eigen::Vector3d force = Eigen::Vector3d::Zero();
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    double work = 0.0;
   };
-  [[nodiscard]] Loads wall_loads(const States& q, int tag, const Eigen::Vector3d& centre) const;
+  [[nodiscard]] Loads wall_loads(int tag, const Eigen::Vector3d& centre) const;
 
   [[nodiscard]] const StepGeometry& geometry() const { return geometry_; }
   [[nodiscard]] const SolverTopology& topology() const { return topology_; }
@@ -111,6 +115,7 @@ class EulerOperator {
   // per face, the values gathered by the cells (face state for Green–Gauss, then fluxes).
   Eigen::Matrix<double, 5, Eigen::Dynamic> w_;
   Eigen::Matrix<double, 5, Eigen::Dynamic> face_work_;
+  bool fluxes_ready_ = false;  // face_work_ holds the fluxes of the last residual()
   Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
   Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
 };
