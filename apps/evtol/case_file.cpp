@@ -244,6 +244,14 @@ std::string CaseFile::choice_or(const std::string& key, const std::string& fallb
   throw error_at(key, fmt::format("expected {}, got \"{}\"", options, value));
 }
 
+std::string CaseFile::text(const std::string& key) {
+  read_.insert(key);
+  const toml::node* node = find(key);
+  if (node == nullptr) throw missing(key, "a string");
+  if (!node->is_string()) throw error_at(key, fmt::format("expected a string, got {}", type_name(*node)));
+  return node->value<std::string>().value();
+}
+
 std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
   read_.insert(key);
   const toml::node* node = find(key);

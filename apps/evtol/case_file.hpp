@@ -52,6 +52,7 @@ class CaseFile {
   [[nodiscard]] bool boolean_or(const std::string& key, bool fallback);
   [[nodiscard]] std::string choice_or(const std::string& key, const std::string& fallback,
                                       const std::vector<std::string>& allowed);
+  [[nodiscard]] std::string text(const std::string& key);
   [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds = {});
   [[nodiscard]] bool has(const std::string& key) const;
   /// The names of the tables directly under `section` (e.g. the tags under [boundary]), over

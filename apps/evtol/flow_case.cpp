@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 #include <Eigen/Geometry>
 
+#include "gmsh_mesh_reader.hpp"
 #include "mgfv/mesh_generators.hpp"
 
 namespace evtol::app::flow {
@@ -53,7 +54,38 @@ mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::P
   return w;
 }
 
+// The options that apply to a mesh whatever its source.
+void read_mesh_options(CaseFile& c, MeshSpec& m) {
+  m.jitter = c.number_or("mesh.jitter", m.jitter, Bounds::between(0.0, 0.45));
+  const double seed = c.number_or("mesh.seed", 1.0, Bounds::between(0.0, 9007199254740992.0));
+  if (seed != std::floor(seed)) throw c.error_at("mesh.seed", fmt::format("expected a whole number, got {:g}", seed));
+  m.seed = static_cast<std::uint64_t>(seed);
+  m.renumber = c.boolean_or("mesh.renumber", m.renumber);
+}
+
+// A Gmsh file (path relative to the case's folder), read now: the motions and regions refer to
+// the extents of the mesh.
+MeshSpec read_mesh_file(CaseFile& c) {
+  MeshSpec m;
+  m.file = c.folder() / c.text("mesh.file");
+  m.generator_name = "file";
+  try {
+    m.loaded = std::make_shared<const mgfv::Mesh>(read_gmsh_mesh(*m.file));
+  } catch (const std::exception& e) {
+    throw c.error_at("mesh.file", e.what());
+  }
+  const mgfv::NodeCoords& x = m.loaded->nodes();
+  const auto [xmin, xmax] = std::minmax_element(x.x.begin(), x.x.end());
+  const auto [ymin, ymax] = std::minmax_element(x.y.begin(), x.y.end());
+  const auto [zmin, zmax] = std::minmax_element(x.z.begin(), x.z.end());
+  m.origin = Eigen::Vector3d(*xmin, *ymin, *zmin);
+  m.lengths = Eigen::Vector3d(*xmax, *ymax, *zmax) - m.origin;
+  read_mesh_options(c, m);
+  return m;
+}
+
 MeshSpec read_mesh(CaseFile& c, const std::string& file) {
+  if (c.has("mesh.file")) return read_mesh_file(c);
   MeshSpec m;
   m.generator_name = required_choice(c, file, "mesh.generator", {"box_hexahedra", "box_tetrahedra", "box_mixed"});
   m.generator = m.generator_name == "box_hexahedra"    ? Generator::box_hexahedra
@@ -76,11 +108,7 @@ MeshSpec read_mesh(CaseFile& c, const std::string& file) {
     throw c.error_at("mesh.cells", fmt::format("{:.3g} cells is more than this command handles (5e7)", total));
   m.lengths = vec(c.vector3("mesh.lengths", Bounds::positive()));
   m.origin = vector3_or(c, "mesh.origin", m.origin);
-  m.jitter = c.number_or("mesh.jitter", m.jitter, Bounds::between(0.0, 0.45));
-  const double seed = c.number_or("mesh.seed", 1.0, Bounds::between(0.0, 9007199254740992.0));
-  if (seed != std::floor(seed)) throw c.error_at("mesh.seed", fmt::format("expected a whole number, got {:g}", seed));
-  m.seed = static_cast<std::uint64_t>(seed);
-  m.renumber = c.boolean_or("mesh.renumber", m.renumber);
+  read_mesh_options(c, m);
   return m;
 }
 
@@ -242,7 +270,8 @@ FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std
 
 mgfv::Mesh generate_mesh(const MeshSpec& s) {
   const auto [nx, ny, nz] = s.cells;
-  mgfv::Mesh mesh = s.generator == Generator::box_hexahedra    ? mgfv::box_hexahedra(nx, ny, nz, s.lengths, s.origin)
+  mgfv::Mesh mesh = s.loaded                                   ? *s.loaded
+                    : s.generator == Generator::box_hexahedra    ? mgfv::box_hexahedra(nx, ny, nz, s.lengths, s.origin)
                     : s.generator == Generator::box_tetrahedra ? mgfv::box_tetrahedra(nx, ny, nz, s.lengths, s.origin)
                                                                : mgfv::box_mixed(nx, ny, nz, s.lengths, s.origin);
   if (s.jitter > 0.0) mgfv::jitter(mesh, s.jitter, s.seed);

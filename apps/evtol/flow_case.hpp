@@ -28,6 +28,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@
 #include <Eigen/Core>
 
 #include "case_file.hpp"
+#include "mgfv/mesh.hpp"
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/ideal_gas.hpp"
@@ -45,10 +47,12 @@ namespace evtol::app::flow {
 enum class Generator { box_hexahedra, box_tetrahedra, box_mixed };
 
 struct MeshSpec {
+  std::optional<std::filesystem::path> file;     // a Gmsh mesh instead of a generator
+  std::shared_ptr<const mgfv::Mesh> loaded;      // the file's mesh, read with the case
   Generator generator = Generator::box_hexahedra;
   std::string generator_name = "box_hexahedra";
   std::array<int, 3> cells{1, 1, 1};
-  Eigen::Vector3d lengths = Eigen::Vector3d::Ones();
+  Eigen::Vector3d lengths = Eigen::Vector3d::Ones();  // of a file's mesh: its bounding box
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   double jitter = 0.0;  // fraction of the shortest edge at a node
   std::uint64_t seed = 1;

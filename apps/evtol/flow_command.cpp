@@ -244,15 +244,6 @@ int run_flow(const CommandOptions& options) {
   }
   CaseFile c = CaseFile::from_file(*options.case_path);
   c.apply_overrides(options.overrides);
-  if (c.has("mesh.file")) {
-    fmt::print(stderr, "evtol flow: {}\n",
-               c.error_at("mesh.file",
-                          "reading mesh files (Gmsh, VTK) is not available in this build "
-                          "yet; use mesh.generator = \"box_hexahedra\", "
-                          "\"box_tetrahedra\" or \"box_mixed\"")
-                   .what());
-    return unavailable;
-  }
   FlowCase f =
       flow::read_flow_case(c, *options.case_path, c.table_names("boundary"));
   const mgfv::IdealGas& gas = f.op.gas;

@@ -60,9 +60,16 @@ evtol_cli_test("refuses a piston that would reach the far wall" CODE 2 OUT ${_wo
 evtol_cli_test("refuses a motion that folds cells" CODE 2 OUT ${_work}/bad-motion
                 REGEX "turns cell [0-9]+ inside out"
                 ARGS flow ${_examples}/free_stream_deforming.toml --set motion.amplitude=0.5 --out ${_work}/bad-motion)
-evtol_cli_test("mesh files are not available yet" CODE 3 OUT ${_work}/mesh-file
-                REGEX "reading mesh files \\(Gmsh, VTK\\) is not available in this build"
-                ARGS flow ${_examples}/sod.toml --set mesh.file=wing.msh --out ${_work}/mesh-file)
+evtol_cli_test("a Gmsh mesh moving rigidly keeps a uniform flow" CODE 0 OUT ${_work}/gmsh-box
+                FILES flow.pvd summary.json
+                REGEX "max_abs_q_minus_q_inf (0\\.0000e\\+00|[0-9]\\.[0-9]+e-(1[3-9]|[2-9][0-9]))"
+                ARGS flow ${_cases}/gmsh_box.toml --out ${_work}/gmsh-box)
+evtol_cli_test("a mesh file that is not there is refused with its name" CODE 2 OUT ${_work}/mesh-file
+                REGEX "key 'mesh\\.file': .*wing\\.msh: no such mesh file"
+                ARGS flow ${_cases}/gmsh_box.toml --set mesh.file=wing.msh --out ${_work}/mesh-file)
+evtol_cli_test("a generator key beside a mesh file is refused" CODE 2 OUT ${_work}/mesh-file2
+                REGEX "unknown key 'mesh\\.cells'"
+                ARGS flow ${_cases}/gmsh_box.toml --set "mesh.cells=[2,2,2]" --out ${_work}/mesh-file2)
 
 # A run that turns unphysical (a huge time step): exit 1 with the cell, its position, the step and
 # the state; the folder is committed with the last good state and summary.json says "diverged".
