@@ -162,9 +162,11 @@ void read_boundaries(CaseFile& c, FlowCase& f, const std::vector<std::string>& n
     const std::string prefix = "boundary." + name;
     Boundary b;
     b.tag = name;
-    b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "far_field", "symmetry"});
+    b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "ground", "far_field", "symmetry"});
     if (b.kind_name == "slip_wall") {
       b.condition.kind = mgfv::BoundaryKind::slip_wall;
+    } else if (b.kind_name == "ground") {
+      b.condition.kind = mgfv::BoundaryKind::ground;
     } else if (b.kind_name == "symmetry") {
       b.condition.kind = mgfv::BoundaryKind::symmetry;
     } else {

@@ -15,6 +15,10 @@ evtol_cli_test("sod writes the series, summary and cells.csv" CODE 0 OUT ${_work
                 FILES flow.pvd flow/step_000000.vtu flow/step_000010.vtu summary.json cells.csv
                 REGEX "l1_rho [0-9.]+e-0[23]"
                 ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --out ${_work}/sod)
+evtol_cli_test("a ground condition runs as the slip wall it is" CODE 0 OUT ${_work}/ground
+                FILES summary.json REGEX "l1_rho [0-9.]+e-0[23]"
+                ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --set boundary.ymin.kind=ground
+                     --out ${_work}/ground)
 evtol_cli_test("piston runs" CODE 0 OUT ${_work}/piston
                 FILES flow.pvd flow/step_000000.vtu flow/step_000010.vtu summary.json cells.csv
                 ARGS flow ${_examples}/piston.toml --set time.end_time=0.02 --out ${_work}/piston)

@@ -30,6 +30,8 @@ using States = Eigen::Matrix<double, 5, Eigen::Dynamic>;
 enum class BoundaryKind {
   slip_wall,  // moving or not: no flow through the face relative to it; pressure does work
   symmetry,   // a mirror plane (treated as a slip wall moving with the grid)
+  ground,     // the ground under the moving computational domain: a slip wall that stays in the
+              // world while the grid slides along it (its faces sweep no volume, so v_gn = 0)
   far_field,  // Riemann invariants against the far state, on a moving boundary
 };
 
