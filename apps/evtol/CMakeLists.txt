@@ -19,9 +19,10 @@ configure_file(embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
-  gmsh_mesh_reader.cpp)
+  gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt PRIVATE Gmsh::Gmsh)
+target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
+  PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)
 

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "gmsh_mesh_reader.hpp"
+#include "vtu_mesh_reader.hpp"
 #include "mgfv/mesh_generators.hpp"
 
 namespace evtol::app::flow {
@@ -63,14 +64,15 @@ void read_mesh_options(CaseFile& c, MeshSpec& m) {
   m.renumber = c.boolean_or("mesh.renumber", m.renumber);
 }
 
-// A Gmsh file (path relative to the case's folder), read now: the motions and regions refer to
-// the extents of the mesh.
+// A mesh file (path relative to the case's folder): VTK's .vtu, or anything gmsh reads (.msh).
+// Read now: the motions and regions refer to the extents of the mesh.
 MeshSpec read_mesh_file(CaseFile& c) {
   MeshSpec m;
   m.file = c.folder() / c.text("mesh.file");
   m.generator_name = "file";
   try {
-    m.loaded = std::make_shared<const mgfv::Mesh>(read_gmsh_mesh(*m.file));
+    m.loaded = std::make_shared<const mgfv::Mesh>(m.file->extension() == ".vtu" ? read_vtu_mesh(*m.file)
+                                                                                 : read_gmsh_mesh(*m.file));
   } catch (const std::exception& e) {
     throw c.error_at("mesh.file", e.what());
   }
@@ -211,6 +213,9 @@ void read_solver(CaseFile& c, FlowCase& f) {
                  : f.limiter_name == "venkatakrishnan" ? mgfv::Limiter::venkatakrishnan
                  : f.limiter_name == "barth_jespersen" ? mgfv::Limiter::barth_jespersen
                                                        : mgfv::Limiter::none;
+  f.op.gradient = c.choice_or("solver.gradient", "green_gauss", {"green_gauss", "least_squares"}) == "least_squares"
+                      ? mgfv::Gradient::least_squares
+                      : mgfv::Gradient::green_gauss;
   f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix, Bounds::between(0.0, 1.0));
   f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k, Bounds::positive());
   f.dual.cfl = c.number_or("solver.cfl", f.dual.cfl, Bounds::positive());
