@@ -260,6 +260,15 @@ int run_flow(const CommandOptions& options) {
     throw CaseError(fmt::format("{}: [mesh]: {}", f.source, e.what()));
   }
   const std::vector<mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh);
+  std::vector<flow::WallRecord> walls;
+  for (mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
+    const mgfv::BoundaryKind kind = conditions[static_cast<std::size_t>(t)].kind;
+    if (kind == mgfv::BoundaryKind::far_field) continue;
+    const char* name = kind == mgfv::BoundaryKind::slip_wall ? "slip_wall"
+                       : kind == mgfv::BoundaryKind::ground  ? "ground"
+                                                             : "symmetry";
+    walls.push_back(flow::WallRecord{mesh.tag_names()[static_cast<std::size_t>(t)], name, 0.0, Eigen::Vector3d::Zero()});
+  }
 
   const int steps = std::max(1, static_cast<int>(std::ceil(f.end_time / f.dt - 1e-9)));
   const flow::NodeMotion motion(f.motion, mgfv::node_positions(mesh.nodes()));
@@ -280,6 +289,7 @@ int run_flow(const CommandOptions& options) {
     q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
 
   flow::FlowSummary s;
+  s.walls = std::move(walls);
   s.case_name = f.name;
   s.source = f.source;
   s.mesh.generator = f.mesh.generator_name;
@@ -335,6 +345,11 @@ int run_flow(const CommandOptions& options) {
       t_old = t_new;
       done = n;
       s.inner.add(r);
+      for (flow::WallRecord& w : s.walls) {
+        const auto loads = op.wall_loads(mesh.find_tag(w.tag), Eigen::Vector3d::Zero());
+        w.work += loads.work;
+        w.force_end = loads.force;
+      }
       const bool loud = n % log_every == 0 || n == steps;
       if (loud) progress.clear();
       spdlog::log(loud ? spdlog::level::info : spdlog::level::debug,

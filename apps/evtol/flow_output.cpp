@@ -257,6 +257,17 @@ void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
     j.null();
   }
 
+  // The walls: the work they did on the gas (the energy change a moving closed box sees beyond
+  // the inner residual) and the force on them at the end.
+  j.key("walls").begin_object();
+  for (const WallRecord& w : s.walls) {
+    j.key(w.tag).begin_object();
+    j.key("kind").value(w.kind).key("work").value(w.work);
+    j.key("force_end").array({w.force_end.x(), w.force_end.y(), w.force_end.z()});
+    j.end_object();
+  }
+  j.end_object();
+
   j.key("outputs").begin_object();
   j.key("vtu_files").value(s.vtu_files).key("last_saved_step").value(s.last_saved_step);
   j.key("cells_csv").value(s.cells_csv);

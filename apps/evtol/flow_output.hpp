@@ -86,6 +86,14 @@ struct MeshInfo {
   int bandwidth_before = 0, bandwidth_after = 0;
 };
 
+/// What the fluid did on a wall tag over the run: the work the moving faces did on it and the
+/// force at the end (from the fluxes the update used, EulerOperator::wall_loads).
+struct WallRecord {
+  std::string tag, kind;
+  double work = 0.0;
+  Eigen::Vector3d force_end = Eigen::Vector3d::Zero();
+};
+
 struct FlowSummary {
   std::string case_name, source;
   std::string status = "completed";  // or "diverged", "failed"
@@ -100,6 +108,7 @@ struct FlowSummary {
   Totals start, end;
   InnerStatistics inner;
   std::optional<ErrorNorms> error;
+  std::vector<WallRecord> walls;
   int vtu_files = 0;
   int last_saved_step = -1;
   bool cells_csv = false;
