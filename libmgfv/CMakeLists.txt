@@ -7,6 +7,7 @@ evtol_library(mgfv
     src/mesh_geometry.cpp
     src/mesh_generators.cpp
     src/mesh_quality.cpp
+    src/star_meshes.cpp
     src/renumbering.cpp
     src/solver_topology.cpp
     src/step_geometry.cpp
