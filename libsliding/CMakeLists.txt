@@ -2,4 +2,10 @@
 evtol_library(sliding
   SOURCES
     src/rigid_motion.cpp
-  PUBLIC_LIBS evtol::mgfv Eigen3::Eigen)
+    src/domain_tree.cpp
+    src/composite_grid.cpp
+    src/star_intersection.cpp
+    src/interface_closure.cpp
+    src/sliding_interface.cpp
+    src/tree_flow.cpp
+  PUBLIC_LIBS evtol::mgfv Eigen3::Eigen fmt::fmt SuiteSparse::cholmod)

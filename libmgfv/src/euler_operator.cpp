@@ -33,12 +33,111 @@ EulerOperator::EulerOperator(SolverTopology topology, std::vector<BoundaryCondit
   if (topology_.cell_face_offset.size() != static_cast<std::size_t>(topology_.cells) + 1) {
     throw std::invalid_argument("EulerOperator: the topology has no cell-to-face lists");
   }
+  own_faces_ = topology_.faces();
+  for (std::int32_t f = 0; f < own_faces_; ++f) {
+    if (topology_.neighbour[f] < 0 && conditions_[topology_.boundary_tag[f]].kind == BoundaryKind::interface) {
+      has_interface_faces_ = true;
+      break;
+    }
+  }
   source_.setZero(5, topology_.cells);
+}
+
+void EulerOperator::drop_coupling_faces() {
+  auto& t = topology_;
+  if (t.faces() == own_faces_) return;
+  t.owner.resize(static_cast<std::size_t>(own_faces_));
+  t.neighbour.resize(static_cast<std::size_t>(own_faces_));
+  t.boundary_tag.resize(static_cast<std::size_t>(own_faces_));
+  // Each cell lists its own faces first, so dropping the coupling faces keeps a prefix.
+  std::int32_t out = 0;
+  std::int32_t begin = t.cell_face_offset[0];
+  for (std::int32_t c = 0; c < t.cells; ++c) {
+    const std::int32_t end = t.cell_face_offset[c + 1];
+    t.cell_face_offset[c] = out;
+    for (std::int32_t k = begin; k < end; ++k) {
+      if (t.cell_faces[k] < own_faces_) t.cell_faces[out++] = t.cell_faces[k];
+    }
+    begin = end;
+  }
+  t.cell_face_offset[t.cells] = out;
+  t.cell_faces.resize(static_cast<std::size_t>(out));
+}
+
+void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
+  const std::int32_t m = cf.size();
+  if (cf.cell_b.size() != cf.cell_a.size() || cf.swept.size() != cf.cell_a.size() || cf.mean_area.cols() != m ||
+      cf.centre.cols() != m) {
+    throw std::invalid_argument("EulerOperator::set_coupling_faces: the arrays of the coupling faces differ in length");
+  }
+  auto& t = topology_;
+  for (std::int32_t k = 0; k < m; ++k) {
+    for (const std::int32_t c : {cf.cell_a[k], cf.cell_b[k]}) {
+      if (c < 0 || c >= t.cells) {
+        throw std::invalid_argument(
+            fmt::format("EulerOperator::set_coupling_faces: coupling face {} names cell {} of {}", k, c, t.cells));
+      }
+    }
+  }
+  drop_coupling_faces();
+  const std::int32_t nf = own_faces_ + m;
+  t.owner.insert(t.owner.end(), cf.cell_a.begin(), cf.cell_a.end());
+  t.neighbour.insert(t.neighbour.end(), cf.cell_b.begin(), cf.cell_b.end());
+  t.boundary_tag.resize(static_cast<std::size_t>(nf), -1);
+  // The cells' lists: own faces first, then their coupling faces in coupling order.
+  std::vector<std::int32_t> count(static_cast<std::size_t>(t.cells) + 1, 0);
+  for (std::int32_t k = 0; k < m; ++k) {
+    ++count[cf.cell_a[k] + 1];
+    ++count[cf.cell_b[k] + 1];
+  }
+  std::vector<std::int32_t> offset(static_cast<std::size_t>(t.cells) + 1, 0);
+  for (std::int32_t c = 0; c < t.cells; ++c) {
+    offset[c + 1] = offset[c] + (t.cell_face_offset[c + 1] - t.cell_face_offset[c]) + count[c + 1];
+  }
+  std::vector<std::int32_t> faces(static_cast<std::size_t>(offset[t.cells]));
+  std::vector<std::int32_t> fill(static_cast<std::size_t>(t.cells));
+  for (std::int32_t c = 0; c < t.cells; ++c) {
+    std::int32_t out = offset[c];
+    for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) faces[out++] = t.cell_faces[k];
+    fill[c] = out;
+  }
+  for (std::int32_t k = 0; k < m; ++k) {
+    faces[fill[cf.cell_a[k]]++] = own_faces_ + k;
+    if (cf.cell_b[k] != cf.cell_a[k]) faces[fill[cf.cell_b[k]]++] = own_faces_ + k;
+  }
+  t.cell_face_offset = std::move(offset);
+  t.cell_faces = std::move(faces);
+
+  auto& g = geometry_;
+  g.mean_area.conservativeResize(3, nf);
+  g.face_centre.conservativeResize(3, nf);
+  g.swept.resize(static_cast<std::size_t>(nf));
+  area_.resize(static_cast<std::size_t>(nf));
+  vgn_.resize(static_cast<std::size_t>(nf));
+  unit_.conservativeResize(3, nf);
+  for (std::int32_t k = 0; k < m; ++k) {
+    const std::int32_t f = own_faces_ + k;
+    g.mean_area.col(f) = cf.mean_area.col(k);
+    g.face_centre.col(f) = cf.centre.col(k);
+    g.swept[f] = cf.swept[k];
+    const double a = cf.mean_area.col(k).norm();
+    area_[f] = a;
+    unit_.col(f).setZero();
+    vgn_[f] = 0.0;
+    if (a > 0.0) {
+      unit_.col(f) = cf.mean_area.col(k) / a;
+      vgn_[f] = cf.swept[k] / (dt_ * a);
+    }
+  }
+  coupled_ = true;
+  fluxes_ready_ = false;
 }
 
 void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositions& new_nodes, double dt,
                                const States& q_old) {
   if (!(dt > 0.0)) throw std::invalid_argument("EulerOperator::begin_step: the time step must be positive");
+  drop_coupling_faces();
+  coupled_ = false;
   geometry_ = step_geometry(topology_, old_nodes, new_nodes);
   dt_ = dt;
   q_old_ = q_old;
@@ -49,7 +148,10 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   unit_.setZero(3, nf);
 #pragma omp parallel for schedule(static)
   for (std::int32_t f = 0; f < nf; ++f) {
-    const double a = geometry_.mean_area.col(f).norm();
+    // An interface face's flux is carried by its coupling faces: it takes no part itself.
+    const bool passive = topology_.neighbour[f] < 0 &&
+                         conditions_[topology_.boundary_tag[f]].kind == BoundaryKind::interface;
+    const double a = passive ? 0.0 : geometry_.mean_area.col(f).norm();
     area_[f] = a;
     if (a > 0.0) {
       unit_.col(f) = geometry_.mean_area.col(f) / a;
@@ -91,6 +193,7 @@ void EulerOperator::green_gauss_gradients() {
     Eigen::Matrix<double, 15, 1> sum = Eigen::Matrix<double, 15, 1>::Zero();
     for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) {
       const std::int32_t f = t.cell_faces[k];
+      if (area_[f] == 0.0) continue;  // an interface face: its coupling faces stand in for it
       const Eigen::Vector3d s = side(t, f, c) * g.mean_area.col(f);
       for (int d = 0; d < 3; ++d) sum.segment<5>(5 * d) += face_work_.col(f) * s[d];
     }
@@ -217,6 +320,10 @@ Primitive EulerOperator::boundary_state(const Primitive& in, const BoundaryCondi
 
 void EulerOperator::residual(const States& q, States& r) {
   fluxes_ready_ = false;
+  if (has_interface_faces_ && !coupled_) {
+    throw std::logic_error("EulerOperator::residual: the topology has interface faces but no coupling faces were set "
+                           "for this step (set_coupling_faces after begin_step)");
+  }
   half_level_primitives(q);
   gradients_and_limiters();
   const auto& t = topology_;

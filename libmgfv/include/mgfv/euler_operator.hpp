@@ -33,6 +33,8 @@ enum class BoundaryKind {
   ground,     // the ground under the moving computational domain: a slip wall that stays in the
               // world while the grid slides along it (its faces sweep no volume, so v_gn = 0)
   far_field,  // Riemann invariants against the far state, on a moving boundary
+  interface,  // one side of a sliding interface between domains: its faces carry no flux of
+              // their own; the coupling faces of set_coupling_faces() carry it instead
 };
 
 struct BoundaryCondition {
@@ -57,6 +59,20 @@ struct OperatorSettings {
   double venkatakrishnan_k = 5.0;                // eps^2 = (K dx)^3
 };
 
+/// The sub-faces of sliding interfaces for one step (libsliding computes them). Each joins a
+/// cell on one side (a) to a cell on the other (b), both cells of the operator's topology, and
+/// carries the flux between them. Its 4-D normal is given rather than derived from nodes: the
+/// mean area vector out of cell a and the volume swept along it over the step; its centre at
+/// t^{n+1/2} places the MUSCL reconstruction.
+struct CouplingFaces {
+  std::vector<std::int32_t> cell_a, cell_b;
+  Eigen::Matrix3Xd mean_area;
+  std::vector<double> swept;
+  Eigen::Matrix3Xd centre;
+
+  [[nodiscard]] std::int32_t size() const { return static_cast<std::int32_t>(cell_a.size()); }
+};
+
 class EulerOperator {
  public:
   /// One condition per boundary tag index used by the topology.
@@ -64,6 +80,15 @@ class EulerOperator {
 
   /// Prepares the step: geometry from the node positions at both levels, the time step and q^n.
   void begin_step(const NodePositions& old_nodes, const NodePositions& new_nodes, double dt, const States& q_old);
+
+  /// The coupling faces of this step, after begin_step (which drops those of the last step).
+  /// They are appended to the topology as interior faces (faces() grows by faces.size(); the
+  /// cells list them after their own faces), so gradients, limiters, fluxes and pseudo time
+  /// steps see across the interface at every residual evaluation. Faces whose tag has the
+  /// condition BoundaryKind::interface carry no flux; residual() refuses to run on a topology
+  /// that has such faces until coupling faces are set for the step. Throws
+  /// std::invalid_argument for a cell out of range or arrays of different lengths.
+  void set_coupling_faces(const CouplingFaces& faces);
 
   /// Volume sources per unit volume and time (5 x cells, conserved components); zero by default.
   void set_source(const States& source) { source_ = source; }
@@ -86,7 +111,10 @@ class EulerOperator {
   };
   [[nodiscard]] Loads wall_loads(int tag, const Eigen::Vector3d& centre) const;
 
+  /// The step geometry; after set_coupling_faces its face arrays include the coupling faces.
   [[nodiscard]] const StepGeometry& geometry() const { return geometry_; }
+  /// Faces of the topology itself, without coupling faces (these come after them).
+  [[nodiscard]] std::int32_t own_faces() const { return own_faces_; }
   [[nodiscard]] const SolverTopology& topology() const { return topology_; }
   [[nodiscard]] const OperatorSettings& settings() const { return settings_; }
   [[nodiscard]] double dt() const { return dt_; }
@@ -95,6 +123,7 @@ class EulerOperator {
   [[nodiscard]] std::size_t bytes() const;
 
  private:
+  void drop_coupling_faces();
   void half_level_primitives(const States& q);
   void gradients_and_limiters();
   void green_gauss_gradients();
@@ -104,6 +133,9 @@ class EulerOperator {
                                          double vgn, bool& use_physical_flux) const;
 
   SolverTopology topology_;
+  std::int32_t own_faces_ = 0;        // faces of the mesh; coupling faces follow them
+  bool has_interface_faces_ = false;  // some face's condition is BoundaryKind::interface
+  bool coupled_ = false;              // coupling faces are set for this step
   std::vector<BoundaryCondition> conditions_;
   OperatorSettings settings_;
   StepGeometry geometry_;

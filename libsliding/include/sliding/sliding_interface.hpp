@@ -1,0 +1,58 @@
+#pragma once
+// One sliding interface of a domain tree: the child's outer surface (side a) against the hole
+// in its parent (side b), both in the composite grid. Every physical step, couple() intersects
+// the two sides at t^{n+1/2} (star_intersection.hpp), estimates each sub-face's 4-D normal
+// from the overlap's share of either face's own (mean area vector, swept volume), merges the
+// overlaps of one face pair into one sub-face, and corrects the normals so that they close
+// exactly on both sides (interface_closure.hpp). The sub-faces become coupling faces of the
+// flow operator: each carries one flux, shared by the child's cell and the parent's cell, so
+// the interface is conservative, and every cell's 4-D normals still close, so uniform flow
+// stays uniform to round-off.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mgfv/euler_operator.hpp"
+#include "sliding/composite_grid.hpp"
+#include "sliding/interface_closure.hpp"
+
+namespace sliding {
+
+/// A side whose faces find no partner on the other side; the message lists them.
+class InterfaceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct InterfaceReport {
+  std::int32_t sub_faces = 0;
+  ClosureError before_a, before_b;  // of the geometric estimate
+  ClosureError after_a, after_b;    // after the correction
+  double area_a = 0.0, area_b = 0.0;  // total mean areas of the two sides
+};
+
+class SlidingInterface {
+ public:
+  /// The interface of `child` (not the root). Throws TreeError for a root.
+  SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child);
+
+  /// Appends this step's sub-faces to `out`. The geometry is the operator's of this step
+  /// (before coupling faces are set); x_old, x_new the composite node positions; the centre is
+  /// the child's at t^{n+1/2}. Throws InterfaceError listing (up to 10) faces of either side
+  /// that overlap nothing on the other.
+  InterfaceReport couple(const mgfv::SolverTopology& topology, const mgfv::StepGeometry& geometry,
+                         const Eigen::Matrix3Xd& x_old, const Eigen::Matrix3Xd& x_new, const Eigen::Vector3d& centre,
+                         mgfv::CouplingFaces& out) const;
+
+  [[nodiscard]] int child() const { return child_; }
+  [[nodiscard]] const std::vector<std::int32_t>& faces_a() const { return faces_a_; }
+  [[nodiscard]] const std::vector<std::int32_t>& faces_b() const { return faces_b_; }
+
+ private:
+  int child_ = 0;
+  std::string name_;
+  std::vector<std::int32_t> faces_a_, faces_b_;  // composite face indices of either side
+};
+
+}  // namespace sliding

@@ -1,0 +1,149 @@
+#include "sliding/interface_closure.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <cholmod.h>
+#include <fmt/format.h>
+
+namespace sliding {
+namespace {
+
+// CHOLMOD's workspace for the lifetime of one solve.
+class Cholmod {
+ public:
+  Cholmod() {
+    cholmod_start(&common_);
+    common_.print = 0;
+  }
+  ~Cholmod() { cholmod_finish(&common_); }
+  Cholmod(const Cholmod&) = delete;
+  Cholmod& operator=(const Cholmod&) = delete;
+  cholmod_common* operator->() { return &common_; }
+  cholmod_common* get() { return &common_; }
+
+ private:
+  cholmod_common common_{};
+};
+
+}  // namespace
+
+void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Normals4& target_b, Normals4& normals) {
+  const std::int32_t na = g.faces_a, nb = g.faces_b, n = na + nb;
+  const auto m = static_cast<std::int32_t>(g.face_a.size());
+  if (g.face_b.size() != g.face_a.size() || g.weight.size() != g.face_a.size() || normals.cols() != m ||
+      target_a.cols() != na || target_b.cols() != nb) {
+    throw std::invalid_argument("close_sub_faces: inconsistent sizes");
+  }
+  for (std::int32_t s = 0; s < m; ++s) {
+    if (g.face_a[s] < 0 || g.face_a[s] >= na || g.face_b[s] < 0 || g.face_b[s] >= nb || !(g.weight[s] > 0.0)) {
+      throw std::invalid_argument(fmt::format("close_sub_faces: sub-face {} has faces ({}, {}) or weight {}", s,
+                                              g.face_a[s], g.face_b[s], g.weight[s]));
+    }
+  }
+  if (m == 0) return;
+  // Node k < na is face a = k, node na + b is face b. Right-hand side: the residual sums.
+  Normals4 rhs(4, n);
+  rhs.leftCols(na) = target_a;
+  rhs.rightCols(nb) = -target_b;
+  for (std::int32_t s = 0; s < m; ++s) {
+    rhs.col(g.face_a[s]) -= normals.col(s);
+    rhs.col(na + g.face_b[s]) += normals.col(s);
+  }
+  // Connected components by union–find; the smallest node of each is held at zero.
+  std::vector<std::int32_t> root(static_cast<std::size_t>(n));
+  for (std::int32_t k = 0; k < n; ++k) root[k] = k;
+  const auto find = [&](std::int32_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (std::int32_t s = 0; s < m; ++s) {
+    const std::int32_t u = find(g.face_a[s]), v = find(na + g.face_b[s]);
+    if (u != v) root[std::max(u, v)] = std::min(u, v);
+  }
+  std::vector<std::int32_t> unknown(static_cast<std::size_t>(n), -1);
+  std::int32_t nu = 0;
+  for (std::int32_t k = 0; k < n; ++k) {
+    if (find(k) != k) unknown[k] = nu++;
+  }
+  Eigen::Matrix<double, 4, Eigen::Dynamic> potential = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
+  if (nu > 0) {
+    Cholmod cc;
+    // The lower triangle of the reduced Laplacian: diagonals and one entry per sub-face.
+    cholmod_triplet* t = cholmod_allocate_triplet(static_cast<std::size_t>(nu), static_cast<std::size_t>(nu),
+                                                  static_cast<std::size_t>(nu + m), -1, CHOLMOD_REAL, cc.get());
+    if (t == nullptr) throw std::runtime_error("close_sub_faces: CHOLMOD could not allocate the system");
+    auto* ti = static_cast<int*>(t->i);
+    auto* tj = static_cast<int*>(t->j);
+    auto* tx = static_cast<double*>(t->x);
+    std::vector<double> diagonal(static_cast<std::size_t>(nu), 0.0);
+    std::size_t nz = 0;
+    for (std::int32_t s = 0; s < m; ++s) {
+      const std::int32_t u = unknown[g.face_a[s]], v = unknown[na + g.face_b[s]];
+      if (u >= 0) diagonal[u] += g.weight[s];
+      if (v >= 0) diagonal[v] += g.weight[s];
+      if (u >= 0 && v >= 0) {
+        ti[nz] = std::max(u, v);
+        tj[nz] = std::min(u, v);
+        tx[nz] = -g.weight[s];
+        ++nz;
+      }
+    }
+    for (std::int32_t k = 0; k < nu; ++k) {
+      ti[nz] = tj[nz] = k;
+      tx[nz] = diagonal[k];
+      ++nz;
+    }
+    t->nnz = nz;
+    cholmod_sparse* a = cholmod_triplet_to_sparse(t, nz, cc.get());  // sums the duplicates
+    cholmod_free_triplet(&t, cc.get());
+    cholmod_factor* l = a != nullptr ? cholmod_analyze(a, cc.get()) : nullptr;
+    const bool ok = l != nullptr && cholmod_factorize(a, l, cc.get()) != 0 && cc->status == CHOLMOD_OK;
+    cholmod_dense* b = cholmod_zeros(static_cast<std::size_t>(nu), 4, CHOLMOD_REAL, cc.get());
+    cholmod_dense* x = nullptr;
+    if (ok && b != nullptr) {
+      auto* bx = static_cast<double*>(b->x);
+      for (std::int32_t k = 0; k < n; ++k) {
+        if (unknown[k] < 0) continue;
+        for (int r = 0; r < 4; ++r) bx[r * nu + unknown[k]] = rhs(r, k);
+      }
+      x = cholmod_solve(CHOLMOD_A, l, b, cc.get());
+    }
+    if (x != nullptr) {
+      const auto* xx = static_cast<const double*>(x->x);
+      for (std::int32_t k = 0; k < n; ++k) {
+        if (unknown[k] < 0) continue;
+        for (int r = 0; r < 4; ++r) potential(r, k) = xx[r * nu + unknown[k]];
+      }
+    }
+    const bool solved = x != nullptr;
+    cholmod_free_dense(&x, cc.get());
+    cholmod_free_dense(&b, cc.get());
+    cholmod_free_factor(&l, cc.get());
+    cholmod_free_sparse(&a, cc.get());
+    if (!ok || !solved) {
+      throw std::runtime_error(fmt::format("close_sub_faces: CHOLMOD failed on the interface system of {} unknowns "
+                                           "(status {})",
+                                           nu, cc->status));
+    }
+  }
+  for (std::int32_t s = 0; s < m; ++s) {
+    normals.col(s) += g.weight[s] * (potential.col(g.face_a[s]) - potential.col(na + g.face_b[s]));
+  }
+}
+
+ClosureError closure_error(const ClosureGraph& g, const Normals4& targets, const Normals4& normals, bool side_a) {
+  Normals4 sum = Normals4::Zero(4, targets.cols());
+  const auto& face = side_a ? g.face_a : g.face_b;
+  for (std::size_t s = 0; s < face.size(); ++s) sum.col(face[s]) += normals.col(static_cast<Eigen::Index>(s));
+  ClosureError e;
+  for (Eigen::Index f = 0; f < targets.cols(); ++f) {
+    const double area = targets.col(f).head<3>().norm();
+    if (!(area > 0.0)) continue;
+    e.area = std::max(e.area, (sum.col(f).head<3>() - targets.col(f).head<3>()).norm() / area);
+    e.swept = std::max(e.swept, std::abs(sum(3, f) - targets(3, f)) / std::pow(area, 1.5));
+  }
+  return e;
+}
+
+}  // namespace sliding

@@ -1,0 +1,174 @@
+#include "sliding/sliding_interface.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "mgfv/space_time.hpp"
+#include "sliding/star_intersection.hpp"
+
+namespace sliding {
+namespace {
+
+std::vector<std::int32_t> faces_with_tag(const mgfv::SolverTopology& t, std::int32_t tag, std::int32_t begin,
+                                         std::int32_t end) {
+  std::vector<std::int32_t> faces;
+  for (std::int32_t f = begin; f < end; ++f) {
+    if (t.neighbour[f] < 0 && t.boundary_tag[f] == tag) faces.push_back(f);
+  }
+  return faces;
+}
+
+// The triangles of a side at t^{n+1/2} (oriented away from the child's centre: side a as
+// stored, side b reversed) with their face, and each triangle's own 4-D normal out of the
+// child region.
+struct SideTriangles {
+  StarTriangles tris;
+  std::vector<std::int32_t> face;  // index into the side's face list
+  Normals4 own;                    // per triangle
+  std::vector<double> half_area;   // |area| at t^{n+1/2}
+};
+
+SideTriangles side_triangles(const mgfv::SolverTopology& t, const std::vector<std::int32_t>& faces,
+                             const Eigen::Matrix3Xd& x0, const Eigen::Matrix3Xd& x1, bool reverse) {
+  SideTriangles s;
+  std::int32_t count = 0;
+  for (const std::int32_t f : faces) count += t.tri_offset[f + 1] - t.tri_offset[f];
+  s.tris.a.resize(3, count);
+  s.tris.b.resize(3, count);
+  s.tris.c.resize(3, count);
+  s.own.resize(4, count);
+  s.half_area.resize(static_cast<std::size_t>(count));
+  std::int32_t k = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const std::int32_t f = faces[i];
+    for (std::int32_t j = t.tri_offset[f]; j < t.tri_offset[f + 1]; ++j, ++k) {
+      auto tri = t.tris[j];
+      if (reverse) std::swap(tri[1], tri[2]);
+      const mgfv::SpaceTimeArea st = mgfv::space_time_triangle(x0.col(tri[0]), x0.col(tri[1]), x0.col(tri[2]),
+                                                               x1.col(tri[0]), x1.col(tri[1]), x1.col(tri[2]));
+      s.tris.a.col(k) = 0.5 * (x0.col(tri[0]) + x1.col(tri[0]));
+      s.tris.b.col(k) = 0.5 * (x0.col(tri[1]) + x1.col(tri[1]));
+      s.tris.c.col(k) = 0.5 * (x0.col(tri[2]) + x1.col(tri[2]));
+      s.own.col(k) << st.mean_area, st.swept_volume;
+      s.half_area[k] = 0.5 * (s.tris.b.col(k) - s.tris.a.col(k)).cross(s.tris.c.col(k) - s.tris.a.col(k)).norm();
+      s.face.push_back(static_cast<std::int32_t>(i));
+    }
+  }
+  return s;
+}
+
+std::string unmatched(const char* side, const std::string& domain, const std::vector<std::int32_t>& faces,
+                      const std::vector<char>& matched, const mgfv::StepGeometry& g) {
+  std::string list;
+  int listed = 0, total = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (matched[i]) continue;
+    ++total;
+    if (listed < 10) {
+      const Eigen::Vector3d c = g.face_centre.col(faces[i]);
+      list += fmt::format("\n  face {} at ({:.6g}, {:.6g}, {:.6g})", faces[i], c.x(), c.y(), c.z());
+      ++listed;
+    }
+  }
+  if (total == 0) return {};
+  return fmt::format("\n{} face(s) of the {} side of the interface of '{}' overlap nothing on the other side:{}{}",
+                     total, side, domain, list, total > listed ? "\n  ..." : "");
+}
+
+}  // namespace
+
+SlidingInterface::SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child) : child_(child) {
+  const Domain& d = tree.domain(child);
+  if (d.parent < 0) throw TreeError(fmt::format("domain '{}' is the root: it has no interface", d.name));
+  name_ = d.name;
+  const auto k = static_cast<std::size_t>(child), p = static_cast<std::size_t>(d.parent);
+  faces_a_ = faces_with_tag(grid.topology, grid.global_tag(child, d.interface_tag_in_self), grid.face_begin[k],
+                            grid.face_begin[k + 1]);
+  faces_b_ = faces_with_tag(grid.topology, grid.global_tag(d.parent, d.interface_tag_in_parent), grid.face_begin[p],
+                            grid.face_begin[p + 1]);
+  if (faces_a_.empty() || faces_b_.empty()) {
+    throw TreeError(fmt::format("domain '{}': its interface has no faces on the {} side", d.name,
+                                faces_a_.empty() ? "child's" : "parent's"));
+  }
+}
+
+InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mgfv::StepGeometry& g,
+                                         const Eigen::Matrix3Xd& x0, const Eigen::Matrix3Xd& x1,
+                                         const Eigen::Vector3d& centre, mgfv::CouplingFaces& out) const {
+  const SideTriangles a = side_triangles(t, faces_a_, x0, x1, false);
+  const SideTriangles b = side_triangles(t, faces_b_, x0, x1, true);
+  const std::vector<TriangleOverlap> overlaps = intersect_star_surfaces(a.tris, b.tris, centre);
+
+  // One sub-face per pair of faces: the overlaps' shares of either triangle's own 4-D normal,
+  // averaged over the two sides, their areas and centroids summed.
+  struct Sub {
+    Eigen::Vector4d normal = Eigen::Vector4d::Zero();
+    double weight = 0.0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  };
+  std::map<std::pair<std::int32_t, std::int32_t>, Sub> subs;
+  for (const TriangleOverlap& o : overlaps) {
+    const double area_a = o.area_on_a.norm(), area_b = o.area_on_b.norm();
+    Sub& s = subs[{a.face[o.tri_a], b.face[o.tri_b]}];
+    s.normal += 0.5 * (area_a / a.half_area[o.tri_a] * a.own.col(o.tri_a) + area_b / b.half_area[o.tri_b] * b.own.col(o.tri_b));
+    s.weight += 0.5 * (area_a + area_b);
+    s.moment += 0.5 * (area_a * o.centroid_on_a + area_b * o.centroid_on_b);
+  }
+  std::vector<char> matched_a(faces_a_.size(), 0), matched_b(faces_b_.size(), 0);
+  for (const auto& [key, s] : subs) {
+    matched_a[key.first] = 1;
+    matched_b[key.second] = 1;
+  }
+  const std::string missing = unmatched("child's", name_, faces_a_, matched_a, g) +
+                              unmatched("parent's", name_, faces_b_, matched_b, g);
+  if (!missing.empty()) throw InterfaceError("sliding interface: faces without a partner" + missing);
+
+  ClosureGraph graph;
+  graph.faces_a = static_cast<std::int32_t>(faces_a_.size());
+  graph.faces_b = static_cast<std::int32_t>(faces_b_.size());
+  Normals4 normals(4, static_cast<Eigen::Index>(subs.size()));
+  Eigen::Matrix3Xd centres(3, static_cast<Eigen::Index>(subs.size()));
+  Eigen::Index k = 0;
+  for (const auto& [key, s] : subs) {
+    graph.face_a.push_back(key.first);
+    graph.face_b.push_back(key.second);
+    graph.weight.push_back(s.weight);
+    normals.col(k) = s.normal;
+    centres.col(k) = s.moment / s.weight;
+    ++k;
+  }
+  // Targets: each face's own 4-D normal out of the child region.
+  Normals4 target_a(4, graph.faces_a), target_b(4, graph.faces_b);
+  InterfaceReport report;
+  for (std::int32_t i = 0; i < graph.faces_a; ++i) {
+    target_a.col(i) << g.mean_area.col(faces_a_[i]), g.swept[faces_a_[i]];
+    report.area_a += g.mean_area.col(faces_a_[i]).norm();
+  }
+  for (std::int32_t i = 0; i < graph.faces_b; ++i) {
+    target_b.col(i) << -g.mean_area.col(faces_b_[i]), -g.swept[faces_b_[i]];
+    report.area_b += g.mean_area.col(faces_b_[i]).norm();
+  }
+  report.before_a = closure_error(graph, target_a, normals, true);
+  report.before_b = closure_error(graph, target_b, normals, false);
+  close_sub_faces(graph, target_a, target_b, normals);
+  report.after_a = closure_error(graph, target_a, normals, true);
+  report.after_b = closure_error(graph, target_b, normals, false);
+  report.sub_faces = static_cast<std::int32_t>(subs.size());
+
+  const Eigen::Index m0 = out.size();
+  const Eigen::Index m = m0 + normals.cols();
+  out.mean_area.conservativeResize(3, m);
+  out.centre.conservativeResize(3, m);
+  for (Eigen::Index s = 0; s < normals.cols(); ++s) {
+    out.cell_a.push_back(t.owner[faces_a_[graph.face_a[s]]]);
+    out.cell_b.push_back(t.owner[faces_b_[graph.face_b[s]]]);
+    out.mean_area.col(m0 + s) = normals.col(s).head<3>();
+    out.swept.push_back(normals(3, s));
+    out.centre.col(m0 + s) = centres.col(s);
+  }
+  return report;
+}
+
+}  // namespace sliding

@@ -1,0 +1,78 @@
+// The overlap of two star-shaped surfaces by identities: the overlaps of every triangle tile it
+// exactly on either side, whatever the two triangulations and their relative rotation.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include "rigid/surface_shapes.hpp"
+#include "sliding/star_intersection.hpp"
+
+namespace {
+
+sliding::StarTriangles triangles_of(const rigid::Surface& s, const Eigen::Matrix3d& rotation,
+                                    const Eigen::Vector3d& centre) {
+  sliding::StarTriangles t;
+  const auto n = s.triangles.rows();
+  t.a.resize(3, n);
+  t.b.resize(3, n);
+  t.c.resize(3, n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    t.a.col(k) = centre + rotation * s.vertices.row(s.triangles(k, 0)).transpose();
+    t.b.col(k) = centre + rotation * s.vertices.row(s.triangles(k, 1)).transpose();
+    t.c.col(k) = centre + rotation * s.vertices.row(s.triangles(k, 2)).transpose();
+  }
+  return t;
+}
+
+Eigen::Vector3d area_vector(const sliding::StarTriangles& t, Eigen::Index k) {
+  return 0.5 * (t.b.col(k) - t.a.col(k)).cross(t.c.col(k) - t.a.col(k));
+}
+
+// Every triangle's overlaps add up to its area vector; returns the worst relative mismatch.
+double worst_tiling(const sliding::StarTriangles& a, const sliding::StarTriangles& b,
+                    const std::vector<sliding::TriangleOverlap>& overlaps) {
+  Eigen::Matrix3Xd sum_a = Eigen::Matrix3Xd::Zero(3, a.size()), sum_b = Eigen::Matrix3Xd::Zero(3, b.size());
+  for (const auto& o : overlaps) {
+    sum_a.col(o.tri_a) += o.area_on_a;
+    sum_b.col(o.tri_b) += o.area_on_b;
+  }
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < a.size(); ++k) {
+    worst = std::max(worst, (sum_a.col(k) - area_vector(a, k)).norm() / area_vector(a, k).norm());
+  }
+  for (Eigen::Index k = 0; k < b.size(); ++k) {
+    worst = std::max(worst, (sum_b.col(k) - area_vector(b, k)).norm() / area_vector(b, k).norm());
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("two icospheres of different resolution and orientation tile each other exactly", "[sliding][intersection]") {
+  const Eigen::Vector3d centre(0.3, -1.0, 2.0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
+  const auto a = triangles_of(rigid::icosphere(1.0, 3), Eigen::Matrix3d::Identity(), centre);
+  const auto b = triangles_of(rigid::icosphere(1.0, 2), turn, centre);
+  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre);
+  CHECK(worst_tiling(a, b, overlaps) < 1e-12);
+  // Each overlap lies on both triangles' planes with the same orientation.
+  for (const auto& o : overlaps) CHECK(o.area_on_a.dot(o.area_on_b) > 0.0);
+}
+
+TEST_CASE("a turned cylinder against a finer one: caps and sides tile each other exactly", "[sliding][intersection]") {
+  const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  // Turned about its own axis by a fraction of a segment: every face overlaps two or more.
+  const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.123, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto a = triangles_of(rigid::cylinder(0.8, 0.3, 24), spin, centre);
+  const auto b = triangles_of(rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
+  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre);
+  CHECK(worst_tiling(a, b, overlaps) < 1e-12);
+}
+
+TEST_CASE("a surface that faces the centre is refused, naming the triangle", "[sliding][intersection]") {
+  const auto a = triangles_of(rigid::icosphere(1.0, 1), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  auto b = a;
+  b.b.swap(b.c);  // every triangle inward
+  CHECK_THROWS_WITH(sliding::intersect_star_surfaces(a, b, Eigen::Vector3d::Zero()),
+                    Catch::Contains("triangle 0 of side b") && Catch::Contains("star-shaped"));
+}
