@@ -513,7 +513,7 @@ Mesh star_ball(const StarShape& shape, const StarGrid& grid, std::string_view su
   validate_tag(surface_tag, context);
   const CubeLattice lattice(grid.cells);
   const bool reflect = shape.axes.determinant() < 0.0;
-  const Warp w = warp_of(shape.kind);
+  const Warp w = grid.equal_angle_spacing ? warp_of(shape.kind) : Warp::none;
   const Vector3d core = core_half_extents(shape);
 
   Mesh mesh;
@@ -564,7 +564,8 @@ Mesh star_shell(const StarShape& inner, const StarShape& outer, const StarGrid& 
   validate_tag(inner_tag, context);
   for (const auto& t : outer_tags) validate_tag(t, context);
 
-  const ShellPlan plan = plan_shell(inner, outer);
+  ShellPlan plan = plan_shell(inner, outer);
+  if (!grid.equal_angle_spacing) plan.warp = Warp::none;
   for (const ShellSide* side : {&plan.inner, &plan.outer}) {
     if (!side->direct && !(gauge(side->shape, plan.origin) < 1.0 - inside_margin)) {
       fail(fmt::format("star_shell: the rays start at the {} {}'s centre {}, which is not strictly inside the {} {}",

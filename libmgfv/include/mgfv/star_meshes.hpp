@@ -86,6 +86,9 @@ struct StarGrid {
   std::array<Index, 3> cells{8, 8, 8};  // along local x, y, z of the grid frame's cube
   Index layers = 4;                     // between the inner and the outer surface
   double growth = 1.0;                  // ratio of successive layer thicknesses (1: uniform)
+  // The equal-angle warp above; off, the lattice points are mapped as they are, so that a
+  // ball and a shell whose frames agree share their surface nodes (a conforming pair).
+  bool equal_angle_spacing = true;
 };
 
 /// A solid star-shaped region in the shape's own frame: a core block of cells[0] x cells[1] x

@@ -1,0 +1,150 @@
+// The flow solver on a tree of sliding domains, by the identities the interfaces must keep:
+// a uniform flow stays uniform to round-off while every domain moves, and in a closed box the
+// totals change only by the remaining inner residuals (the two sides of every interface share
+// their fluxes), so that with the inner loop driven to round-off they stay constant.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "mgfv/dual_time.hpp"
+#include "nested_domains.hpp"
+#include "sliding/tree_flow.hpp"
+
+namespace {
+
+constexpr double degree = std::numbers::pi / 180.0;
+
+sliding::TreeConditions conditions(mgfv::BoundaryKind wall_kind, const mgfv::Primitive& far) {
+  sliding::TreeConditions c(3);
+  c[0]["wall"] = mgfv::BoundaryCondition{wall_kind, far};
+  return c;
+}
+
+mgfv::States uniform(const mgfv::IdealGas& gas, const mgfv::Primitive& w, Eigen::Index cells) {
+  mgfv::States q(5, cells);
+  q.colwise() = gas.conserved(w);
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "[sliding][validation]") {
+  const mgfv::IdealGas gas{};
+  const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.5, -0.7).normalized();
+  const mgfv::Primitive far{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
+  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, far), {});
+  const double dt = 0.05;
+  const Eigen::Vector3d grid_velocity(0.05, 0.02, -0.03);
+  const double sphere_rate = 0.4, cylinder_rate = 2.0 * degree / dt;  // the cylinder: 2 degrees per step
+  const mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
+  mgfv::States q = q_inf;
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = 3;  // stages run whatever the residual: no shortcut at round-off
+  inner.relative_drop = 0.0;
+  inner.absolute_floor = 0.0;
+  double worst = 0.0, worst_closure = 0.0;
+  for (int step = 0; step < 200; ++step) {
+    flow.begin_step(nested::motions(step * dt, grid_velocity, sphere_rate, cylinder_rate),
+                    nested::motions((step + 1) * dt, grid_velocity, sphere_rate, cylinder_rate), dt, q);
+    (void)mgfv::solve_step(flow.op(), q, inner);
+    worst = std::max(worst, (q - q_inf).cwiseAbs().maxCoeff());
+    for (const auto& r : flow.reports()) {
+      worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
+    }
+  }
+  INFO("max |q - q_inf| = " << worst << ", worst closure after the correction " << worst_closure);
+  CHECK(worst <= 1e-12);
+  CHECK(worst_closure <= 1e-12);
+}
+
+namespace {
+
+struct Totals {
+  double mass = 0.0, energy = 0.0;
+};
+
+Totals totals(const std::vector<double>& volume, const mgfv::States& q) {
+  Totals t;
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    t.mass += volume[c] * q(0, c);
+    t.energy += volume[c] * q(4, c);
+  }
+  return t;
+}
+
+// A closed slip-wall box with the sphere and cylinder turning inside and a pressure pulse
+// off the centre, so that its waves cross both interfaces. Returns the worst relative
+// mismatch per step between the totals' change and the summed remaining residuals, and the
+// relative change of the totals over the run.
+struct BoxRun {
+  double identity_mass = 0.0, identity_energy = 0.0;
+  double change_mass = 0.0, change_energy = 0.0;
+};
+
+BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps) {
+  const mgfv::IdealGas gas{};
+  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::slip_wall, {}), {});
+  const double dt = 0.05, sphere_rate = 0.5, cylinder_rate = 2.0 * degree / dt;
+  const Eigen::Vector3d still = Eigen::Vector3d::Zero();
+  flow.begin_step(nested::motions(0.0, still, sphere_rate, cylinder_rate),
+                  nested::motions(dt, still, sphere_rate, cylinder_rate), dt,
+                  uniform(gas, mgfv::still_air(gas), flow.grid().topology.cells));
+  mgfv::States q(5, flow.grid().topology.cells);
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const Eigen::Vector3d x = flow.op().geometry().cell_centre.col(c);
+    const double bump = std::exp(-(x - Eigen::Vector3d(0.35, 0.2, -0.1)).squaredNorm() / 0.05);
+    q.col(c) = gas.conserved({1.0 + 0.3 * bump, Eigen::Vector3d::Zero(), (1.0 + 0.5 * bump) / gas.gamma});
+  }
+  BoxRun run;
+  Totals first{}, last{};
+  for (int step = 0; step < steps; ++step) {
+    flow.begin_step(nested::motions(step * dt, still, sphere_rate, cylinder_rate),
+                    nested::motions((step + 1) * dt, still, sphere_rate, cylinder_rate), dt, q);
+    const mgfv::States q0 = q;
+    (void)mgfv::solve_step(flow.op(), q, inner);
+    mgfv::States r;
+    flow.op().residual(q, r);
+    const auto& g = flow.op().geometry();
+    const Totals before = totals(g.volume_old, q0), after = totals(g.volume_new, q);
+    mgfv::States vr = r;
+    for (Eigen::Index c = 0; c < r.cols(); ++c) vr.col(c) *= g.volume_new[c];
+    const Eigen::VectorXd remaining = vr.rowwise().sum();
+    run.identity_mass = std::max(run.identity_mass, std::abs(after.mass - before.mass - remaining[0]) / after.mass);
+    run.identity_energy =
+        std::max(run.identity_energy, std::abs(after.energy - before.energy - remaining[4]) / after.energy);
+    if (step == 0) first = before;
+    last = after;
+  }
+  run.change_mass = std::abs(last.mass - first.mass) / first.mass;
+  run.change_energy = std::abs(last.energy - first.energy) / first.energy;
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("in a closed box with turning domains the totals change only by the remaining residuals",
+          "[sliding][validation]") {
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = 5;  // deliberately unconverged: the identity must hold anyway
+  const BoxRun run = closed_box(inner, 200);
+  INFO("identity: mass " << run.identity_mass << ", energy " << run.identity_energy << "; change: mass "
+                         << run.change_mass << ", energy " << run.change_energy);
+  CHECK(run.identity_mass <= 1e-12);
+  CHECK(run.identity_energy <= 1e-12);
+  // Unconverged, the totals do drift: the identity is what holds them.
+  CHECK(run.change_mass > 1e-10);
+}
+
+TEST_CASE("with the inner loop driven to round-off the totals of the closed box stay constant",
+          "[sliding][validation]") {
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = 400;
+  inner.relative_drop = 0.0;
+  inner.absolute_floor = 1e-15;
+  inner.cfl = 5.0;
+  const BoxRun run = closed_box(inner, 200);
+  INFO("change: mass " << run.change_mass << ", energy " << run.change_energy);
+  CHECK(run.change_mass <= 1e-12);
+  CHECK(run.change_energy <= 1e-12);
+}
