@@ -19,6 +19,7 @@ using Polygon = std::vector<Point>;
 struct Cone {
   Eigen::Vector3d axis;
   double half_angle;
+  double cos_half = 1.0, sin_half = 0.0;  // of the half angle with a small margin
 };
 
 double angle_between(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
@@ -28,7 +29,8 @@ double angle_between(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
 Cone cone_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d da = a.normalized(), db = b.normalized(), dc = c.normalized();
   const Eigen::Vector3d axis = (da + db + dc).normalized();
-  return {axis, std::max({angle_between(axis, da), angle_between(axis, db), angle_between(axis, dc)})};
+  const double half = std::max({angle_between(axis, da), angle_between(axis, db), angle_between(axis, dc)});
+  return {axis, half, std::cos(half + 1e-9), std::sin(half + 1e-9)};
 }
 
 double cross2(const Point& u, const Point& v) { return u.x() * v.y() - u.y() * v.x(); }
@@ -154,7 +156,10 @@ std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a
     const double clip_area = signed_area(clip);
     const Eigen::Vector3d normal_a = (a1 - a0).cross(a2 - a0);
     for (const std::int32_t tb : candidates) {
-      if (angle_between(cone.axis, cb[tb].axis) > cone.half_angle + cb[tb].half_angle + 1e-12) continue;
+      // Cones apart: the angle between the axes exceeds the sum of the half angles, i.e. the
+      // cosine of that angle is below cos(ha + hb) (the sum stays below pi: each is < 1.4).
+      const Cone& other = cb[tb];
+      if (cone.axis.dot(other.axis) < cone.cos_half * other.cos_half - cone.sin_half * other.sin_half) continue;
       const Eigen::Vector3d b0 = side_b.a.col(tb) - centre, b1 = side_b.b.col(tb) - centre,
                             b2 = side_b.c.col(tb) - centre;
       Polygon subject(3);

@@ -1,9 +1,15 @@
 #include "sliding/tree_flow.hpp"
 
+#include <chrono>
+
 #include <fmt/format.h>
 
 namespace sliding {
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 std::vector<mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree, const CompositeGrid& grid,
                                                           const TreeConditions& conditions) {
@@ -57,9 +63,14 @@ Eigen::Matrix3Xd TreeFlow::nodes(const RelativeMotions& motions) const {
 
 void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMotions& new_motions, double dt,
                           const mgfv::States& q_old) {
+  auto start = std::chrono::steady_clock::now();
   const std::vector<RigidMotion> p0 = world_poses(tree_, old_motions), p1 = world_poses(tree_, new_motions);
   const Eigen::Matrix3Xd x0 = composite_nodes(tree_, grid_, p0), x1 = composite_nodes(tree_, grid_, p1);
+  times_.grid_motion = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   op_.begin_step(x0, x1, dt, q_old);
+  times_.geometry = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   mgfv::CouplingFaces coupling;
   reports_.clear();
   for (const SlidingInterface& i : interfaces_) {
@@ -69,6 +80,7 @@ void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMoti
     reports_.push_back(i.couple(op_.topology(), op_.geometry(), x0, x1, centre, coupling));
   }
   op_.set_coupling_faces(coupling);
+  times_.interfaces = seconds_since(start);
 }
 
 }  // namespace sliding

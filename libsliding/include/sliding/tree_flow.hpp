@@ -37,6 +37,12 @@ class TreeFlow {
   [[nodiscard]] const std::vector<SlidingInterface>& interfaces() const { return interfaces_; }
   /// The interfaces' reports of the last begin_step, in the order of interfaces().
   [[nodiscard]] const std::vector<InterfaceReport>& reports() const { return reports_; }
+  /// Wall-clock seconds of the last begin_step's parts: node positions from the motions, the
+  /// operator's step geometry, the interfaces (intersection, closure, coupling faces).
+  struct StepTimes {
+    double grid_motion = 0.0, geometry = 0.0, interfaces = 0.0;
+  };
+  [[nodiscard]] const StepTimes& last_times() const { return times_; }
   /// The composite node positions at the given motions.
   [[nodiscard]] Eigen::Matrix3Xd nodes(const RelativeMotions& motions) const;
 
@@ -46,6 +52,7 @@ class TreeFlow {
   mgfv::EulerOperator op_;
   std::vector<SlidingInterface> interfaces_;
   std::vector<InterfaceReport> reports_;
+  StepTimes times_;
 };
 
 }  // namespace sliding
