@@ -59,6 +59,78 @@ SideTriangles side_triangles(const mgfv::SolverTopology& t, const std::vector<st
   return s;
 }
 
+// The sub-faces by (face of side a, face of side b): 4-D normal estimate, weight (area) and the
+// area-weighted sum of centroids.
+struct Sub {
+  Eigen::Vector4d normal = Eigen::Vector4d::Zero();
+  double weight = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+};
+using SubFaces = std::map<std::pair<std::int32_t, std::int32_t>, Sub>;
+
+// Union–find over the faces of both sides (a first, then b).
+struct Components {
+  std::vector<std::int32_t> root;
+  explicit Components(std::size_t n) : root(n) {
+    for (std::size_t k = 0; k < n; ++k) root[k] = static_cast<std::int32_t>(k);
+  }
+  std::int32_t find(std::int32_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  }
+  void join(std::int32_t u, std::int32_t v) {
+    u = find(u);
+    v = find(v);
+    if (u != v) root[std::max(u, v)] = std::min(u, v);
+  }
+  std::int32_t count() {
+    std::int32_t c = 0;
+    for (std::size_t k = 0; k < root.size(); ++k) c += find(static_cast<std::int32_t>(k)) == static_cast<std::int32_t>(k);
+    return c;
+  }
+};
+
+// The overlaps can fall into groups that only touch: a line of nodes of both sides in a plane
+// through the centre that the rotation keeps in that plane (a cylinder's lattice circle at its
+// middle, turning about its axis) splits both sides along one great circle, and no face crosses
+// it. Each group alone is an open surface; with the nodes moving on chords during the step the
+// two sides' groups do not have the same mean area vectors, so each group's closure would be
+// inconsistent. Bridges join them: a sub-face for every pair of faces of different groups that
+// touch along a stretch of edge, with no estimated normal and a small weight; the closure then
+// puts on them the tiny flux through the strip the chords leave between the sides. Returns the
+// number of bridges; throws InterfaceError if the groups still do not join.
+std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, const Eigen::Vector3d& centre,
+                               const std::string& name, SubFaces& subs) {
+  const auto na = static_cast<std::int32_t>(a.face.empty() ? 0 : a.face.back() + 1);
+  const auto nb = static_cast<std::int32_t>(b.face.empty() ? 0 : b.face.back() + 1);
+  Components groups(static_cast<std::size_t>(na + nb));
+  for (const auto& [key, s] : subs) groups.join(key.first, na + key.second);
+  if (groups.count() <= 1) return 0;
+  const std::vector<std::int32_t> group = [&] {
+    std::vector<std::int32_t> g(static_cast<std::size_t>(na + nb));
+    for (std::int32_t k = 0; k < na + nb; ++k) g[k] = groups.find(k);
+    return g;
+  }();
+  std::int32_t bridges = 0;
+  for (const TriangleContact& c : intersect_star_surfaces(a.tris, b.tris, centre, true).contacts) {
+    const std::int32_t fa = a.face[c.tri_a], fb = b.face[c.tri_b];
+    if (group[fa] == group[na + fb]) continue;
+    const double length = (c.end1 - c.end0).norm();
+    Sub& s = subs[{fa, fb}];
+    if (s.weight == 0.0) ++bridges;
+    const double w = 1e-3 * length * std::sqrt(a.half_area[c.tri_a]);
+    s.weight += w;
+    s.moment += w * 0.5 * (c.end0 + c.end1);
+    groups.join(fa, na + fb);
+  }
+  if (const std::int32_t left = groups.count(); left > 1) {
+    throw InterfaceError(fmt::format("sliding interface of '{}': its two sides fall into {} groups of faces that "
+                                     "neither overlap nor touch each other",
+                                     name, left));
+  }
+  return bridges;
+}
+
 std::string unmatched(const char* side, const std::string& domain, const std::vector<std::int32_t>& faces,
                       const std::vector<char>& matched, const mgfv::StepGeometry& g) {
   std::string list;
@@ -99,16 +171,11 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
                                          const Eigen::Vector3d& centre, mgfv::CouplingFaces& out) const {
   const SideTriangles a = side_triangles(t, faces_a_, x0, x1, false);
   const SideTriangles b = side_triangles(t, faces_b_, x0, x1, true);
-  const std::vector<TriangleOverlap> overlaps = intersect_star_surfaces(a.tris, b.tris, centre);
+  const std::vector<TriangleOverlap> overlaps = intersect_star_surfaces(a.tris, b.tris, centre).overlaps;
 
   // One sub-face per pair of faces: the overlaps' shares of either triangle's own 4-D normal,
   // averaged over the two sides, their areas and centroids summed.
-  struct Sub {
-    Eigen::Vector4d normal = Eigen::Vector4d::Zero();
-    double weight = 0.0;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  };
-  std::map<std::pair<std::int32_t, std::int32_t>, Sub> subs;
+  SubFaces subs;
   for (const TriangleOverlap& o : overlaps) {
     const double area_a = o.area_on_a.norm(), area_b = o.area_on_b.norm();
     Sub& s = subs[{a.face[o.tri_a], b.face[o.tri_b]}];
@@ -124,6 +191,8 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   const std::string missing = unmatched("child's", name_, faces_a_, matched_a, g) +
                               unmatched("parent's", name_, faces_b_, matched_b, g);
   if (!missing.empty()) throw InterfaceError("sliding interface: faces without a partner" + missing);
+  InterfaceReport report;
+  report.bridges = bridge_components(a, b, centre, name_, subs);
 
   ClosureGraph graph;
   graph.faces_a = static_cast<std::int32_t>(faces_a_.size());
@@ -141,7 +210,6 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   }
   // Targets: each face's own 4-D normal out of the child region.
   Normals4 target_a(4, graph.faces_a), target_b(4, graph.faces_b);
-  InterfaceReport report;
   for (std::int32_t i = 0; i < graph.faces_a; ++i) {
     target_a.col(i) << g.mean_area.col(faces_a_[i]), g.swept[faces_a_[i]];
     report.area_a += g.mean_area.col(faces_a_[i]).norm();

@@ -78,16 +78,19 @@ struct Chart {
   [[nodiscard]] Eigen::Vector3d ray(const Point& p) const { return d + p.x() * e1 + p.y() * e2; }
 };
 
-// A chart polygon lifted onto the plane through `origin` with normal `normal` (all relative to
-// the centre): its area vector and centroid.
+// A chart point lifted onto the plane through `origin` with normal `normal` (relative to the
+// centre): where the ray from the centre through it meets the plane.
+Eigen::Vector3d lift_point(const Chart& chart, const Point& p, const Eigen::Vector3d& origin,
+                           const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d r = chart.ray(p);
+  return (origin.dot(normal) / r.dot(normal)) * r;
+}
+
+// A chart polygon lifted onto such a plane: its area vector and centroid.
 void lift(const Chart& chart, const Polygon& poly, const Eigen::Vector3d& origin, const Eigen::Vector3d& normal,
           Eigen::Vector3d& area, Eigen::Vector3d& centroid) {
   std::vector<Eigen::Vector3d> x(poly.size());
-  const double h = origin.dot(normal);
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Eigen::Vector3d r = chart.ray(poly[i]);
-    x[i] = (h / r.dot(normal)) * r;
-  }
+  for (std::size_t i = 0; i < poly.size(); ++i) x[i] = lift_point(chart, poly[i], origin, normal);
   area.setZero();
   centroid.setZero();
   double total = 0.0;
@@ -105,8 +108,8 @@ std::int64_t cell_key(std::int64_t i, std::int64_t j, std::int64_t k) { return (
 
 }  // namespace
 
-std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a, const StarTriangles& side_b,
-                                                     const Eigen::Vector3d& centre) {
+StarIntersection intersect_star_surfaces(const StarTriangles& side_a, const StarTriangles& side_b,
+                                         const Eigen::Vector3d& centre, bool with_contacts) {
   const auto cones_of = [&](const StarTriangles& s, const char* name) {
     std::vector<Cone> cones(static_cast<std::size_t>(s.size()));
     for (std::int32_t t = 0; t < s.size(); ++t) {
@@ -136,7 +139,7 @@ std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a
     const Eigen::Vector3d& d = cb[t].axis;
     buckets[cell_key(index(d.x()), index(d.y()), index(d.z()))].push_back(t);
   }
-  std::vector<TriangleOverlap> overlaps;
+  StarIntersection result;
   std::vector<std::int32_t> candidates;
   for (std::int32_t ta = 0; ta < side_a.size(); ++ta) {
     const Cone& cone = ca[ta];
@@ -165,7 +168,36 @@ std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a
       Polygon subject(3);
       if (!chart.project(b0, subject[0]) || !chart.project(b1, subject[1]) || !chart.project(b2, subject[2])) continue;
       const Polygon overlap = clip_convex(subject, clip);
-      if (overlap.size() < 3 || !(signed_area(overlap) > 1e-14 * clip_area)) continue;
+      if (overlap.size() < 3 || !(signed_area(overlap) > 1e-14 * clip_area)) {
+        if (!with_contacts) continue;
+        // No area: a contact if, against a minutely grown clip (edges that coincide in exact
+        // arithmetic may sit either side of each other in floating point), what is left spans
+        // a stretch of edge.
+        Polygon grown = clip;
+        const Point mid = (clip[0] + clip[1] + clip[2]) / 3.0;
+        for (Point& p : grown) p = mid + (1.0 + 1e-9) * (p - mid);
+        const Polygon touch = clip_convex(subject, grown);
+        std::size_t far0 = 0, far1 = 0;
+        double longest = 0.0;
+        for (std::size_t i = 0; i < touch.size(); ++i)
+          for (std::size_t j = i + 1; j < touch.size(); ++j) {
+            const double d = (touch[i] - touch[j]).squaredNorm();
+            if (d > longest) {
+              longest = d;
+              far0 = i;
+              far1 = j;
+            }
+          }
+        if (longest > 1e-8 * clip_area) {
+          TriangleContact contact;
+          contact.tri_a = ta;
+          contact.tri_b = tb;
+          contact.end0 = centre + lift_point(chart, touch[far0], a0, normal_a);
+          contact.end1 = centre + lift_point(chart, touch[far1], a0, normal_a);
+          result.contacts.push_back(contact);
+        }
+        continue;
+      }
       TriangleOverlap o;
       o.tri_a = ta;
       o.tri_b = tb;
@@ -173,10 +205,10 @@ std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a
       lift(chart, overlap, b0, (b1 - b0).cross(b2 - b0), o.area_on_b, o.centroid_on_b);
       o.centroid_on_a += centre;
       o.centroid_on_b += centre;
-      overlaps.push_back(o);
+      result.overlaps.push_back(o);
     }
   }
-  return overlaps;
+  return result;
 }
 
 }  // namespace sliding

@@ -53,7 +53,7 @@ TEST_CASE("two icospheres of different resolution and orientation tile each othe
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
   const auto a = triangles_of(rigid::icosphere(1.0, 3), Eigen::Matrix3d::Identity(), centre);
   const auto b = triangles_of(rigid::icosphere(1.0, 2), turn, centre);
-  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre);
+  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre).overlaps;
   CHECK(worst_tiling(a, b, overlaps) < 1e-12);
   // Each overlap lies on both triangles' planes with the same orientation.
   for (const auto& o : overlaps) CHECK(o.area_on_a.dot(o.area_on_b) > 0.0);
@@ -65,7 +65,7 @@ TEST_CASE("a turned cylinder against a finer one: caps and sides tile each other
   const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.123, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const auto a = triangles_of(rigid::cylinder(0.8, 0.3, 24), spin, centre);
   const auto b = triangles_of(rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
-  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre);
+  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre).overlaps;
   CHECK(worst_tiling(a, b, overlaps) < 1e-12);
 }
 

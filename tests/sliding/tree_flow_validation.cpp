@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "mgfv/dual_time.hpp"
+#include "mgfv/star_meshes.hpp"
 #include "nested_domains.hpp"
 #include "sliding/tree_flow.hpp"
 
@@ -54,6 +55,50 @@ TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "
     }
   }
   INFO("max |q - q_inf| = " << worst << ", worst closure after the correction " << worst_closure);
+  CHECK(worst <= 1e-12);
+  CHECK(worst_closure <= 1e-12);
+}
+
+TEST_CASE("a uniform flow stays uniform where lattice lines split an interface into groups that only touch",
+          "[sliding][validation]") {
+  // A cylinder along x in a cube, both sides' nodes on the circle of the cylinder's middle
+  // plane, which the turn about the axis keeps in that plane: no face crosses it, and the
+  // overlaps fall into two halves joined only by bridges (sliding_interface.cpp).
+  const mgfv::IdealGas gas{};
+  const Eigen::Vector3d centre(0.5, 0.5, 0.5), axis = Eigen::Vector3d::UnitX();
+  const mgfv::StarShape cube = mgfv::star_box(centre, Eigen::Vector3d::Constant(0.5));
+  const mgfv::StarShape cylinder = mgfv::star_cylinder(centre, axis, 0.3, 0.25);
+  sliding::DomainTree tree;
+  tree.add_root("box", mgfv::star_shell(cylinder, cube, {{8, 6, 6}, 3, 1.0}, "interface_cylinder", nested::six("wall")));
+  tree.add_child("cylinder", mgfv::star_ball(cylinder, {{6, 6, 6}, 2, 1.0}, "interface_parent"), 0,
+                 sliding::DomainShape::cylinder, centre, axis, "interface_parent", "interface_cylinder");
+  const mgfv::Primitive far{1.0, Eigen::Vector3d(0.2, -0.15, 0.1), 1.0 / gas.gamma};
+  sliding::TreeConditions bcs(2);
+  bcs[0]["wall"] = {mgfv::BoundaryKind::far_field, far};
+  sliding::TreeFlow flow(std::move(tree), bcs, {});
+  const double dt = 0.01;
+  const auto at = [&](int step) {
+    return sliding::RelativeMotions{sliding::translation(step * dt * Eigen::Vector3d(0.1, 0.0, 0.05)),
+                                    sliding::rotation_about(centre, axis, 2.0 * std::numbers::pi * step * dt)};
+  };
+  const mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
+  mgfv::States q = q_inf;
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = 2;
+  inner.relative_drop = 0.0;
+  inner.absolute_floor = 0.0;
+  double worst = 0.0, worst_closure = 0.0;
+  int bridges = 0;
+  for (int step = 0; step < 50; ++step) {
+    flow.begin_step(at(step), at(step + 1), dt, q);
+    (void)mgfv::solve_step(flow.op(), q, inner);
+    worst = std::max(worst, (q - q_inf).cwiseAbs().maxCoeff());
+    const auto& r = flow.reports().front();
+    worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
+    bridges = std::max(bridges, r.bridges);
+  }
+  INFO("max |q - q_inf| = " << worst << ", worst closure " << worst_closure << ", bridges " << bridges);
+  CHECK(bridges > 0);
   CHECK(worst <= 1e-12);
   CHECK(worst_closure <= 1e-12);
 }

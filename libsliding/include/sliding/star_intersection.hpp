@@ -30,11 +30,22 @@ struct TriangleOverlap {
   Eigen::Vector3d centroid_on_b = Eigen::Vector3d::Zero();
 };
 
-/// Every overlap of positive area. Throws std::invalid_argument naming the side and triangle
-/// for a triangle that does not face away from the centre (the surface is not star-shaped
-/// about it, or wrongly oriented).
-[[nodiscard]] std::vector<TriangleOverlap> intersect_star_surfaces(const StarTriangles& side_a,
-                                                                   const StarTriangles& side_b,
-                                                                   const Eigen::Vector3d& centre);
+/// Two triangles whose cones touch along a segment without overlapping (an edge of one on an
+/// edge of the other in direction space): the segment's ends lifted onto triangle a's plane.
+struct TriangleContact {
+  std::int32_t tri_a = 0, tri_b = 0;
+  Eigen::Vector3d end0 = Eigen::Vector3d::Zero(), end1 = Eigen::Vector3d::Zero();
+};
+
+struct StarIntersection {
+  std::vector<TriangleOverlap> overlaps;  // every overlap of positive area
+  std::vector<TriangleContact> contacts;  // with_contacts: every contact along a segment
+};
+
+/// The overlaps, and with `with_contacts` the contacts too (a contact is taken within 1e-9 of
+/// the triangle's size, so that edges which coincide in exact arithmetic are found). Throws std::invalid_argument naming the side and triangle for a triangle that does not face
+/// away from the centre (the surface is not star-shaped about it, or wrongly oriented).
+[[nodiscard]] StarIntersection intersect_star_surfaces(const StarTriangles& side_a, const StarTriangles& side_b,
+                                                       const Eigen::Vector3d& centre, bool with_contacts = false);
 
 }  // namespace sliding
