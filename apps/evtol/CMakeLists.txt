@@ -17,9 +17,23 @@ target_compile_features(evtol_flight PUBLIC cxx_std_20)
 evtol_warnings(evtol_flight)
 configure_file(embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp @ONLY)
 
+# The eleven-domain grid (paper Sec. 3.1, Table 2): its layout, blades and size field (Eigen
+# only), the gmsh model that meshes and writes it, and the metrics of the meshes read back.
+add_library(evtol_grid STATIC
+  grid/grid_presets.cpp
+  grid/grid_layout.cpp
+  grid/blade_geometry.cpp
+  grid/mesh_size.cpp
+  grid/aircraft_grid.cpp
+  grid/grid_metrics.cpp)
+target_include_directories(evtol_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evtol_grid PUBLIC evtol_flight evtol::mgfv PRIVATE Gmsh::Gmsh)
+target_compile_features(evtol_grid PUBLIC cxx_std_20)
+evtol_warnings(evtol_grid)
+
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
-  gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
+  grid/grid_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -34,13 +48,17 @@ add_executable(evtol_app
   flow_command.cpp
   flow_case.cpp
   flow_output.cpp
+  flow_tree_case.cpp
+  flow_tree_grid.cpp
+  mesh_command.cpp
+  grid/surface_picture.cpp
   unavailable_command.cpp
   versions.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp)
 set_target_properties(evtol_app PROPERTIES OUTPUT_NAME evtol RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(evtol_app PRIVATE EVTOL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(evtol_app PRIVATE
-  evtol_app_core evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
+  evtol_app_core evtol_grid evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
   fmt::fmt spdlog::spdlog ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS evtol_app MODULES ${VTK_LIBRARIES})
 evtol_warnings(evtol_app)

@@ -25,9 +25,20 @@ struct FlyOptions {
   std::string aero = "model";
 };
 
+/// `evtol mesh`: the eleven-domain grid of a case at a resolution preset.
+struct MeshOptions {
+  std::optional<std::filesystem::path> case_path;  // none: the embedded default case
+  std::filesystem::path out_dir;
+  std::vector<std::string> overrides;
+  std::string preset = "tiny";   // tiny, coarse, paper
+  std::string aero = "blades";   // blades, disk
+  bool gmsh_messages = false;    // gmsh's own output (with --verbose)
+};
+
 int run_tune(const CommandOptions& options);
 int run_fly(const FlyOptions& options);
 int run_flow(const CommandOptions& options);
+int run_mesh(const MeshOptions& options);
 
 /// A subcommand whose work has not landed in this build: says so and returns `unavailable`.
 int report_unavailable(const std::string& command, const std::string& what_it_will_do);

@@ -93,6 +93,10 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
   }
 
   window->Render();
+  save_window_png(window, path, "figure");
+}
+
+void save_window_png(vtkRenderWindow* window, const std::filesystem::path& path, std::string_view what) {
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
@@ -103,7 +107,7 @@ void write_png(const Figure& figure, const std::filesystem::path& path) {
   writer->Write();
   window->Finalize();  // release the GL context before the objects go, in a defined order
   if (writer->GetErrorCode() != 0 || !std::filesystem::exists(path)) {
-    throw std::runtime_error("could not write the figure " + path.string());
+    throw std::runtime_error("could not write the " + std::string(what) + " " + path.string());
   }
 }
 

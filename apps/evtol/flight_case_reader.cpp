@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "grid/grid_case_reader.hpp"
+
 namespace evtol::app {
 namespace {
 
@@ -50,9 +52,9 @@ control::PdGains read_gains(CaseFile& c, const std::string& key) {
 // The aircraft starts at altitude 0: a target must lie above it.
 const Bounds above_start{0.0, std::numeric_limits<double>::infinity(), true, "an altitude above the start (0 m)"};
 
-}  // namespace
-
-flight::FlightCase read_flight_case(CaseFile& c) {
+// Every flight key, read and range-checked; the checks that involve the whole case come after
+// the unknown-key check (finish_flight_case).
+flight::FlightCase read_flight_keys(CaseFile& c) {
   flight::FlightCase f;
   f.mass_kg = c.number("aircraft.mass_kg", Bounds::positive());
   f.g = c.number_or("aircraft.gravity_mps2", f.g, Bounds::positive());
@@ -93,8 +95,10 @@ flight::FlightCase read_flight_case(CaseFile& c) {
                        fmt::format("the change must come below the first target altitude ({:g} m)", f.target_altitude_m));
     }
   }
-  c.reject_unknown_keys();
+  return f;
+}
 
+void finish_flight_case(const CaseFile& c, const flight::FlightCase& f) {
   if (f.end_time_s < 10.0 * f.interval_s) {
     throw c.error_at("flight.end_time_s", fmt::format("{:g} s is shorter than ten control intervals", f.end_time_s));
   }
@@ -103,7 +107,23 @@ flight::FlightCase read_flight_case(CaseFile& c) {
   } catch (const flight::GeometryError& e) {
     throw CaseError(fmt::format("{}: the aircraft geometry does not fit: {}", c.source(), e.what()));
   }
+}
+
+}  // namespace
+
+flight::FlightCase read_flight_case(CaseFile& c) {
+  flight::FlightCase f = read_flight_keys(c);
+  (void)read_grid_params(c);  // the [grid] table belongs to `evtol mesh`; checked here all the same
+  c.reject_unknown_keys();
+  finish_flight_case(c, f);
   return f;
+}
+
+MeshCase read_mesh_case(CaseFile& c) {
+  MeshCase m{read_flight_keys(c), read_grid_params(c)};
+  c.reject_unknown_keys();
+  finish_flight_case(c, m.flight);
+  return m;
 }
 
 }  // namespace evtol::app

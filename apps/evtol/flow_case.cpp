@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 #include <Eigen/Geometry>
 
+#include "flow_tree_case.hpp"
 #include "gmsh_mesh_reader.hpp"
 #include "vtu_mesh_reader.hpp"
 #include "mgfv/mesh_generators.hpp"
@@ -26,7 +27,8 @@ Eigen::Vector3d vector3_or(CaseFile& c, const std::string& key, const Eigen::Vec
   return c.has(key) ? vec(c.vector3(key, bounds)) : fallback;
 }
 
-// An integer in [lo, hi], or the fallback when absent.
+}  // namespace
+
 int integer_or(CaseFile& c, const std::string& key, int fallback, int lo, int hi) {
   const Bounds b{static_cast<double>(lo), static_cast<double>(hi), false,
                  fmt::format("an integer in [{}, {}]", lo, hi)};
@@ -55,6 +57,34 @@ mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::P
   return w;
 }
 
+Boundary read_boundary(CaseFile& c, const std::string& file, const std::string& prefix, const std::string& tag,
+                       const mgfv::Primitive& far) {
+  Boundary b;
+  b.tag = tag;
+  b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "ground", "far_field", "symmetry"});
+  if (b.kind_name == "slip_wall") {
+    b.condition.kind = mgfv::BoundaryKind::slip_wall;
+  } else if (b.kind_name == "ground") {
+    b.condition.kind = mgfv::BoundaryKind::ground;
+  } else if (b.kind_name == "symmetry") {
+    b.condition.kind = mgfv::BoundaryKind::symmetry;
+  } else {
+    b.condition.kind = mgfv::BoundaryKind::far_field;
+    b.condition.far = read_state(c, prefix, far);
+  }
+  return b;
+}
+
+mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path) {
+  try {
+    return path.extension() == ".vtu" ? read_vtu_mesh(path) : read_gmsh_mesh(path);
+  } catch (const std::exception& e) {
+    throw c.error_at(key, e.what());
+  }
+}
+
+namespace {
+
 // The options that apply to a mesh whatever its source.
 void read_mesh_options(CaseFile& c, MeshSpec& m) {
   m.jitter = c.number_or("mesh.jitter", m.jitter, Bounds::between(0.0, 0.45));
@@ -66,16 +96,11 @@ void read_mesh_options(CaseFile& c, MeshSpec& m) {
 
 // A mesh file (path relative to the case's folder): VTK's .vtu, or anything gmsh reads (.msh).
 // Read now: the motions and regions refer to the extents of the mesh.
-MeshSpec read_mesh_file(CaseFile& c) {
+MeshSpec read_single_mesh_file(CaseFile& c) {
   MeshSpec m;
   m.file = c.folder() / c.text("mesh.file");
   m.generator_name = "file";
-  try {
-    m.loaded = std::make_shared<const mgfv::Mesh>(m.file->extension() == ".vtu" ? read_vtu_mesh(*m.file)
-                                                                                 : read_gmsh_mesh(*m.file));
-  } catch (const std::exception& e) {
-    throw c.error_at("mesh.file", e.what());
-  }
+  m.loaded = std::make_shared<const mgfv::Mesh>(read_mesh_file(c, "mesh.file", *m.file));
   const mgfv::NodeCoords& x = m.loaded->nodes();
   const auto [xmin, xmax] = std::minmax_element(x.x.begin(), x.x.end());
   const auto [ymin, ymax] = std::minmax_element(x.y.begin(), x.y.end());
@@ -87,7 +112,7 @@ MeshSpec read_mesh_file(CaseFile& c) {
 }
 
 MeshSpec read_mesh(CaseFile& c, const std::string& file) {
-  if (c.has("mesh.file")) return read_mesh_file(c);
+  if (c.has("mesh.file")) return read_single_mesh_file(c);
   MeshSpec m;
   m.generator_name = required_choice(c, file, "mesh.generator", {"box_hexahedra", "box_tetrahedra", "box_mixed"});
   m.generator = m.generator_name == "box_hexahedra"    ? Generator::box_hexahedra
@@ -156,27 +181,20 @@ void read_initial(CaseFile& c, FlowCase& f) {
     }
     f.vortex = v;
   }
+  if (c.has("initial.pulse")) {
+    Pulse pulse;
+    pulse.centre = vec(c.vector3("initial.pulse.centre"));
+    pulse.width = c.number("initial.pulse.width", Bounds::positive());
+    const Bounds above{-1.0, std::numeric_limits<double>::infinity(), true, "a number above -1"};
+    pulse.rho = c.number_or("initial.pulse.rho", 0.0, above);
+    pulse.p = c.number_or("initial.pulse.p", 0.0, above);
+    f.pulse = pulse;
+  }
 }
 
 void read_boundaries(CaseFile& c, FlowCase& f, const std::vector<std::string>& names) {
   const std::string& file = f.source;
-  for (const std::string& name : names) {
-    const std::string prefix = "boundary." + name;
-    Boundary b;
-    b.tag = name;
-    b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "ground", "far_field", "symmetry"});
-    if (b.kind_name == "slip_wall") {
-      b.condition.kind = mgfv::BoundaryKind::slip_wall;
-    } else if (b.kind_name == "ground") {
-      b.condition.kind = mgfv::BoundaryKind::ground;
-    } else if (b.kind_name == "symmetry") {
-      b.condition.kind = mgfv::BoundaryKind::symmetry;
-    } else {
-      b.condition.kind = mgfv::BoundaryKind::far_field;
-      b.condition.far = read_state(c, prefix, f.initial);
-    }
-    f.boundaries.push_back(std::move(b));
-  }
+  for (const std::string& name : names) f.boundaries.push_back(read_boundary(c, file, "boundary." + name, name, f.initial));
 }
 
 void read_motion(CaseFile& c, FlowCase& f) {
@@ -235,6 +253,12 @@ void read_exact(CaseFile& c, FlowCase& f) {
     const double lo = f.mesh.origin.x(), hi = lo + f.mesh.lengths.x();
     e.position = c.number_or("exact.position", 0.5 * (lo + hi),
                              Bounds{lo, hi, true, fmt::format("an x inside the box, in ({:g}, {:g})", lo, hi)});
+    if (f.tree && f.tree->domains.front().velocity != Eigen::Vector3d::Zero()) {
+      throw c.error_at("exact.kind",
+                       fmt::format("the Sod solution is for a fixed tube; expected the root domain '{}' without a "
+                                   "velocity (its inner domains may turn)",
+                                   f.tree->domains.front().name));
+    }
     if (f.motion.kind != MotionKind::none) {
       throw c.error_at("exact.kind", "the Sod solution is for a fixed tube; expected motion.kind = \"none\"");
     }
@@ -251,12 +275,34 @@ FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std
   FlowCase f;
   f.source = file.string();
   f.name = file.stem().string();
-  f.mesh = read_mesh(c, f.source);
+  if (c.has("domain")) {
+    // A tree: the domains carry the meshes and the motions; the "box" of [exact] and the
+    // regions is the bounding box of all their nodes.
+    for (const char* single : {"mesh", "motion"}) {
+      if (c.has(single)) {
+        throw c.error_at(single, fmt::format("a case with [domain] tables gives each domain its own mesh and motion "
+                                             "([domain.<name>.mesh], velocity or rate); [{}] is for single-domain "
+                                             "cases",
+                                             single));
+      }
+    }
+    f.tree = read_tree_domains(c);
+    f.mesh.generator_name = "tree";
+    f.mesh.origin = f.tree->box_min;
+    f.mesh.lengths = f.tree->box_max - f.tree->box_min;
+    f.mesh.renumber = false;
+  } else {
+    f.mesh = read_mesh(c, f.source);
+  }
   read_initial(c, f);
-  read_boundaries(c, f, boundary_names);
+  if (f.tree) {
+    read_tree_boundaries(c, *f.tree, f.initial);
+  } else {
+    read_boundaries(c, f, boundary_names);
+  }
   f.dt = c.number("time.dt", Bounds::positive());
   f.end_time = c.number("time.end_time", Bounds::positive());
-  read_motion(c, f);
+  if (!f.tree) read_motion(c, f);
   if (f.motion.kind == MotionKind::piston && !(f.motion.speed * f.end_time < f.mesh.lengths.x())) {
     throw c.error_at("motion.speed",
                      fmt::format("at {:g} the piston reaches the xmax end of the {:g} long box at "
@@ -304,6 +350,11 @@ mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double
 
 mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x) {
   mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.initial;
+  if (c.pulse) {
+    const double g = std::exp(-(x - c.pulse->centre).squaredNorm() / (c.pulse->width * c.pulse->width));
+    w.rho *= 1.0 + c.pulse->rho * g;
+    w.p *= 1.0 + c.pulse->p * g;
+  }
   for (const Region& r : c.regions) {
     if ((x.array() >= r.min.array()).all() && (x.array() <= r.max.array()).all()) w = r.state;
   }

@@ -12,7 +12,10 @@
 //              of rho, u, p, overriding the state for the cells whose centroid lies in the box
 //              (later regions win; numbered tables because the case reader reads tables only);
 //              [initial.vortex]: centre = [x, y, z], strength (beta), [radius = 1], an isentropic
-//              vortex about the z axis through centre, superposed on the default state.
+//              vortex about the z axis through centre, superposed on the default state;
+//              [initial.pulse]: centre = [x, y, z], width, [rho = 0], [p = 0]: a Gaussian pulse
+//              rho_inf (1 + rho g), p_inf (1 + p g), g = exp(-|x - centre|^2 / width^2), on the
+//              default state (after the vortex, before the regions).
 //   [boundary.<tag>]  kind = "slip_wall" | "far_field" | "symmetry"; far_field: [rho], [u], [p]
 //              (default: the default initial state). Every mesh tag needs one, and each one a tag.
 //   [motion]   [kind = "none"] | "rigid" | "deformation" | "piston": see NodeMotion.
@@ -25,6 +28,9 @@
 //   [exact]    [kind = "none"] | "sod" ([position] of the discontinuity, default the middle of
 //              the box in x; left and right states taken from the initial state at the ends) |
 //              "free_stream" | "vortex" (the initial vortex carried by the default velocity).
+//
+// A case with [domain.<name>] tables instead of [mesh] and [motion] is a tree of sliding
+// domains (flow_tree_case.hpp); its "box" is the bounding box of all its nodes.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -43,6 +49,8 @@
 #include "mgfv/mesh.hpp"
 
 namespace evtol::app::flow {
+
+struct TreeCase;  // flow_tree_case.hpp
 
 enum class Generator { box_hexahedra, box_tetrahedra, box_mixed };
 
@@ -72,6 +80,13 @@ struct Vortex {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double strength = 0.0;
   double radius = 1.0;
+};
+
+/// A smooth pulse of density and pressure on the default state (see [initial.pulse] above).
+struct Pulse {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double width = 1.0;
+  double rho = 0.0, p = 0.0;  // relative amplitudes
 };
 
 struct Boundary {
@@ -108,6 +123,7 @@ struct FlowCase {
   mgfv::Primitive initial;
   std::vector<Region> regions;
   std::optional<Vortex> vortex;
+  std::optional<Pulse> pulse;
   std::vector<Boundary> boundaries;
   Motion motion;
   double dt = 0.0;
@@ -118,7 +134,23 @@ struct FlowCase {
   int every = 10;
   bool cells_csv = false;
   Exact exact;
+  std::shared_ptr<TreeCase> tree;  // a tree case: its domains and conditions; mesh, motion unused
 };
+
+// Readers of parts of a case, shared with the tree layout (flow_tree_case.cpp).
+
+/// An integer in [lo, hi], or the fallback when absent.
+[[nodiscard]] int integer_or(CaseFile& c, const std::string& key, int fallback, int lo, int hi);
+/// A required choice; a missing key is reported at its section when that exists.
+[[nodiscard]] std::string required_choice(CaseFile& c, const std::string& file, const std::string& key,
+                                          const std::vector<std::string>& allowed);
+/// rho, u, p under `prefix`, each defaulting to the fallback's.
+[[nodiscard]] mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::Primitive& fallback);
+/// The condition of table `prefix` (kind and, for a far field, its state) for tag `tag`.
+[[nodiscard]] Boundary read_boundary(CaseFile& c, const std::string& file, const std::string& prefix,
+                                     const std::string& tag, const mgfv::Primitive& far);
+/// A mesh file (VTK .vtu, else Gmsh), its errors located at `key`.
+[[nodiscard]] mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path);
 
 /// Reads the whole case (and rejects unknown keys). `file`: the case file (its stem names the
 /// case); `boundary_names`: the tables under [boundary], from CaseFile::table_names("boundary").
@@ -128,7 +160,7 @@ struct FlowCase {
 /// The mesh the case asks for: generated, jittered, faces built (not renumbered).
 [[nodiscard]] mgfv::Mesh generate_mesh(const MeshSpec& spec);
 
-/// The initial state at a point: the default, the vortex, then the regions in order.
+/// The initial state at a point: the default, the vortex, the pulse, then the regions in order.
 [[nodiscard]] mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x);
 
 /// The vortex carried by the default velocity for a time t, at a point (exact for the Euler

@@ -1,8 +1,10 @@
-// evtol flow: a generic nondimensional flow case on a moving unstructured grid, run by libmgfv.
-// The case (flow_case.hpp) is read and checked as a whole, the mesh generated and checked and
-// its tags matched with the boundary conditions, all before anything is written. Then the
-// physical steps run, each solved by dual time stepping, with the VTK series, cells.csv and
-// summary.json written through an OutputDir (flow_output.hpp).
+// evtol flow: a generic nondimensional flow case on a moving unstructured grid, or on a tree of
+// sliding domains, run by libmgfv (and libsliding for the tree). The case (flow_case.hpp,
+// flow_tree_case.hpp) is read and checked as a whole, the meshes generated and checked and
+// their tags matched with the boundary conditions, all before anything is written. Then the
+// physical steps run, each solved by dual time stepping on the grid's operator
+// (flow_tree_grid.hpp), with the VTK series, cells.csv and summary.json written through an
+// OutputDir (flow_output.hpp).
 //
 // A flow state that turns unphysical (NaN, non-positive density or pressure) stops the run: the
 // last good state is written as the last .vtu (and cells.csv when asked), summary.json says
@@ -25,6 +27,7 @@
 #include "flow_case.hpp"
 #include "mgfv/exact_riemann.hpp"
 #include "flow_output.hpp"
+#include "flow_tree_grid.hpp"
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/flow_error.hpp"
@@ -47,12 +50,9 @@ mgfv::NodeCoords coords_of(const Eigen::Matrix3Xd& x) {
   return n;
 }
 
-struct CellsAt {
-  std::vector<double> volume;
-  Eigen::Matrix3Xd centre;
-};
+using flow::CellsAt;
 
-CellsAt cells_at(const mgfv::Mesh& mesh, const Eigen::Matrix3Xd& x) {
+CellsAt cells_of(const mgfv::Mesh& mesh, const Eigen::Matrix3Xd& x) {
   const mgfv::CellGeometry g = mgfv::cell_geometry(mesh, coords_of(x));
   CellsAt c{g.volume, Eigen::Matrix3Xd(3, g.size())};
   for (mgfv::Index i = 0; i < g.size(); ++i) c.centre.col(i) = g.centroid(i);
@@ -102,7 +102,7 @@ void check_motion(const CaseFile& c, const FlowCase& f, const mgfv::Mesh& mesh, 
   const int samples = std::min(steps, 32);
   for (int k = 1; k <= samples; ++k) {
     const double t = f.end_time * k / samples;
-    const CellsAt cells = cells_at(mesh, motion.at(t));
+    const CellsAt cells = cells_of(mesh, motion.at(t));
     const auto worst = std::min_element(cells.volume.begin(), cells.volume.end());
     if (worst != cells.volume.end() && !(*worst > 0.0)) {
       const auto cell = std::distance(cells.volume.begin(), worst);
@@ -174,6 +174,89 @@ std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& ce
   return std::nullopt;
 }
 
+// One moving mesh: generated or read, renumbered, checked, its nodes moved by the case's
+// prescribed motion.
+class MeshGrid final : public flow::FlowGrid {
+ public:
+  MeshGrid(const CaseFile& c, const FlowCase& f, int steps) : motion_name_(f.motion.kind_name) {
+    mgfv::CellRenumbering renumbering;
+    mgfv::MeshReport report;
+    try {
+      mesh_ = flow::generate_mesh(f.mesh);
+      if (f.mesh.renumber) renumbering = mgfv::renumber_cells(mesh_);
+      report = mgfv::check_mesh(mesh_);
+    } catch (const mgfv::MeshError& e) {
+      throw CaseError(fmt::format("{}: [mesh]: {}", f.source, e.what()));
+    }
+    const std::vector<mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh_);
+    for (mgfv::Index t = 0; t < mesh_.num_tags(); ++t) {
+      const mgfv::BoundaryKind kind = conditions[static_cast<std::size_t>(t)].kind;
+      if (kind == mgfv::BoundaryKind::far_field) continue;
+      const char* name = kind == mgfv::BoundaryKind::slip_wall ? "slip_wall"
+                         : kind == mgfv::BoundaryKind::ground  ? "ground"
+                                                               : "symmetry";
+      walls_.push_back(flow::WallTag{mesh_.tag_names()[static_cast<std::size_t>(t)], name, t});
+    }
+    motion_ = std::make_unique<flow::NodeMotion>(f.motion, mgfv::node_positions(mesh_.nodes()));
+    check_motion(c, f, mesh_, *motion_, steps);
+
+    info_.generator = f.mesh.generator_name;
+    info_.cells = report.cells;
+    info_.nodes = report.nodes;
+    info_.faces = report.faces;
+    info_.boundary_faces = report.boundary_faces;
+    for (int k = 0; k < mgfv::num_cell_types; ++k)
+      info_.cells_by_type[static_cast<std::size_t>(k)] = report.cells_by_type[static_cast<std::size_t>(k)];
+    info_.volume_start = report.total_volume;
+    info_.renumbered = renumbering.applied;
+    info_.bandwidth_before = f.mesh.renumber ? renumbering.bandwidth_before : mgfv::cell_bandwidth(mesh_);
+    info_.bandwidth_after = f.mesh.renumber ? renumbering.bandwidth_after : info_.bandwidth_before;
+    op_ = std::make_unique<mgfv::EulerOperator>(mgfv::solver_topology(mesh_), conditions, f.op);
+  }
+
+  [[nodiscard]] mgfv::Index cells() const override { return mesh_.num_cells(); }
+  [[nodiscard]] Eigen::Matrix3Xd nodes(double t) const override { return motion_->at(t); }
+  [[nodiscard]] CellsAt cells_at(double t) const override { return cells_of(mesh_, motion_->at(t)); }
+
+  void begin_step(double t_old, double t_new, const mgfv::States& q) override {
+    // The new positions of one step are the old ones of the next.
+    Eigen::Matrix3Xd x_old = t_old == t_last_ && x_last_.cols() > 0 ? std::move(x_last_) : motion_->at(t_old);
+    x_last_ = motion_->at(t_new);
+    t_last_ = t_new;
+    op_->begin_step(x_old, x_last_, t_new - t_old, q);
+    const auto& vol = op_->geometry().volume_new;
+    if (const auto worst = std::min_element(vol.begin(), vol.end()); worst != vol.end() && !(*worst > 0.0)) {
+      throw std::runtime_error(fmt::format("the {} motion turns cell {} inside out (volume {:.3e})", motion_name_,
+                                           std::distance(vol.begin(), worst), *worst));
+    }
+  }
+
+  [[nodiscard]] mgfv::EulerOperator& op() override { return *op_; }
+  [[nodiscard]] std::string where_is(mgfv::Index) const override { return {}; }
+  [[nodiscard]] std::unique_ptr<flow::VtkSeries> vtk_series() const override {
+    return std::make_unique<flow::VtkSeries>(mesh_);
+  }
+  [[nodiscard]] std::string describe() const override { return fmt::format("motion {}", motion_name_); }
+
+ private:
+  mgfv::Mesh mesh_;
+  std::string motion_name_;
+  std::unique_ptr<flow::NodeMotion> motion_;
+  std::unique_ptr<mgfv::EulerOperator> op_;
+  double t_last_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3Xd x_last_;
+};
+
+// A FlowError's message with the cell's place in the grid after its number.
+std::string placed(const mgfv::FlowError& e, const flow::FlowGrid& grid) {
+  std::string message = e.what();
+  const std::string cell = fmt::format("cell {}", e.cell());
+  if (const std::size_t at = message.find(cell); at != std::string::npos) {
+    message.insert(at + cell.size(), grid.where_is(e.cell()));
+  }
+  return message;
+}
+
 // A one-line progress display on a terminal, for runs longer than a couple of seconds.
 class Progress {
  public:
@@ -206,9 +289,9 @@ const char* stop_name(mgfv::InnerStop s) { return mgfv::to_string(s); }
 void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir) {
   const auto& m = s.mesh;
   fmt::print(
-      "\n{}: {} cells ({} tetra, {} pyramid, {} prism, {} hexa), {} of {} steps (dt {:g}) to t = {:.6g} in "
+      "\n{}: {} cells{} ({} tetra, {} pyramid, {} prism, {} hexa), {} of {} steps (dt {:g}) to t = {:.6g} in "
       "{:.2f} s\n",
-      s.case_name, m.cells, m.cells_by_type[0], m.cells_by_type[1], m.cells_by_type[2], m.cells_by_type[3], s.steps,
+      s.case_name, m.cells, s.domains.empty() ? std::string() : fmt::format(" in {} domains", s.domains.size()), m.cells_by_type[0], m.cells_by_type[1], m.cells_by_type[2], m.cells_by_type[3], s.steps,
       s.steps_planned, s.dt, s.final_time, s.wall_time_s);
   const auto rel = [](double a, double b) { return a != 0.0 ? (b - a) / std::abs(a) : 0.0; };
   fmt::print("  mass      {:.12g} -> {:.12g} (relative change {:.2e})\n", s.start.mass, s.end.mass,
@@ -229,6 +312,22 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
     for (const auto& [name, v] : s.error->values) fmt::print(" {} {:.4e}", name, v);
     fmt::print("\n");
   }
+  if (s.max_freestream_deviation) {
+    fmt::print("  max free-stream deviation {:.4e} (max |q - q_inf| over all steps and cells)\n",
+               *s.max_freestream_deviation);
+  }
+  for (const flow::InterfaceRecord& i : s.interfaces) {
+    if (i.steps == 0) {
+      fmt::print("  interface {} | {}: no step completed\n", i.child, i.parent);
+      continue;
+    }
+    fmt::print(
+        "  interface {} | {}: {}..{} sub-faces; closure error after correction child {:.2e} (swept {:.2e}), parent "
+        "{:.2e} (swept {:.2e}); before child {:.2e}, parent {:.2e}; areas {:.6g} | {:.6g}\n",
+        i.child, i.parent, i.sub_faces_min, i.sub_faces_max, i.after_child.area, i.after_child.swept,
+        i.after_parent.area, i.after_parent.swept, i.before_child.area, i.before_parent.area, i.area_child,
+        i.area_parent);
+  }
   fmt::print("wrote {} (flow.pvd, {} .vtu file{}, summary.json{})\n", dir.string(), s.vtu_files,
              s.vtu_files == 1 ? "" : "s", s.cells_csv ? ", cells.csv" : "");
 }
@@ -244,66 +343,34 @@ int run_flow(const CommandOptions& options) {
   }
   CaseFile c = CaseFile::from_file(*options.case_path);
   c.apply_overrides(options.overrides);
-  FlowCase f =
-      flow::read_flow_case(c, *options.case_path, c.table_names("boundary"));
+  FlowCase f = flow::read_flow_case(c, *options.case_path, c.table_names("boundary"));
   const mgfv::IdealGas& gas = f.op.gas;
-
-  // The mesh: generated, renumbered, checked (the library logs the bandwidth and the report).
-  mgfv::Mesh mesh;
-  mgfv::CellRenumbering renumbering;
-  mgfv::MeshReport report;
-  try {
-    mesh = flow::generate_mesh(f.mesh);
-    if (f.mesh.renumber) renumbering = mgfv::renumber_cells(mesh);
-    report = mgfv::check_mesh(mesh);
-  } catch (const mgfv::MeshError& e) {
-    throw CaseError(fmt::format("{}: [mesh]: {}", f.source, e.what()));
-  }
-  const std::vector<mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh);
-  std::vector<flow::WallRecord> walls;
-  for (mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
-    const mgfv::BoundaryKind kind = conditions[static_cast<std::size_t>(t)].kind;
-    if (kind == mgfv::BoundaryKind::far_field) continue;
-    const char* name = kind == mgfv::BoundaryKind::slip_wall ? "slip_wall"
-                       : kind == mgfv::BoundaryKind::ground  ? "ground"
-                                                             : "symmetry";
-    walls.push_back(flow::WallRecord{mesh.tag_names()[static_cast<std::size_t>(t)], name, 0.0, Eigen::Vector3d::Zero()});
-  }
-
   const int steps = std::max(1, static_cast<int>(std::ceil(f.end_time / f.dt - 1e-9)));
-  const flow::NodeMotion motion(f.motion, mgfv::node_positions(mesh.nodes()));
-  check_motion(c, f, mesh, motion, steps);
+
+  // The grid: one mesh (generated, renumbered, checked: the library logs the bandwidth and the
+  // report) or the tree of sliding domains; either refuses a bad case before anything is written.
+  const std::unique_ptr<flow::FlowGrid> grid =
+      f.tree ? flow::make_tree_grid(f) : std::unique_ptr<flow::FlowGrid>(std::make_unique<MeshGrid>(c, f, steps));
+  flow::FlowGrid& g = *grid;
 
   spdlog::info(
-      "{}: {} steps of dt {:g} to t = {:g}; order {}{}, motion {}, cfl {:g}, at most {} inner iterations, "
+      "{}: {} steps of dt {:g} to t = {:g}; order {}{}, {}, cfl {:g}, at most {} inner iterations, "
       "relative drop {:g}, floor {:g}",
       f.name, steps, f.dt, f.end_time, f.op.second_order ? 2 : 1,
-      f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), f.motion.kind_name, f.dual.cfl,
+      f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), g.describe(), f.dual.cfl,
       f.dual.max_iterations, f.dual.relative_drop, f.dual.absolute_floor);
 
   // The initial state at the cell centroids.
-  Eigen::Matrix3Xd x_old = motion.at(0.0);
-  const CellsAt cells0 = cells_at(mesh, x_old);
-  mgfv::States q(5, mesh.num_cells());
-  for (mgfv::Index i = 0; i < mesh.num_cells(); ++i)
-    q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
+  const CellsAt cells0 = g.cells_at(0.0);
+  mgfv::States q(5, g.cells());
+  for (mgfv::Index i = 0; i < g.cells(); ++i) q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
 
   flow::FlowSummary s;
-  s.walls = std::move(walls);
+  for (const flow::WallTag& w : g.walls()) s.walls.push_back(flow::WallRecord{w.name, w.kind, 0.0, Eigen::Vector3d::Zero()});
   s.case_name = f.name;
   s.source = f.source;
-  s.mesh.generator = f.mesh.generator_name;
-  s.mesh.cells = report.cells;
-  s.mesh.nodes = report.nodes;
-  s.mesh.faces = report.faces;
-  s.mesh.boundary_faces = report.boundary_faces;
-  for (int k = 0; k < mgfv::num_cell_types; ++k)
-    s.mesh.cells_by_type[static_cast<std::size_t>(k)] = report.cells_by_type[static_cast<std::size_t>(k)];
-  s.mesh.volume_start = report.total_volume;
-  s.mesh.renumbered = renumbering.applied;
-  s.mesh.bandwidth_before = f.mesh.renumber ? renumbering.bandwidth_before : mgfv::cell_bandwidth(mesh);
-  s.mesh.bandwidth_after = f.mesh.renumber ? renumbering.bandwidth_after : s.mesh.bandwidth_before;
-  s.motion = f.motion.kind_name;
+  s.mesh = g.mesh_info();
+  s.motion = f.tree ? "tree" : f.motion.kind_name;
   s.limiter = f.op.second_order ? f.limiter_name : "none (first order)";
   s.order = f.op.second_order ? 2 : 1;
   s.steps_planned = steps;
@@ -311,44 +378,46 @@ int run_flow(const CommandOptions& options) {
   s.end_time = f.end_time;
   s.start = flow::totals(cells0.volume, q);
 
-  OutputDir out(options.out_dir);
-  flow::VtkSeries series(mesh);
-  series.write(out, 0, 0.0, x_old, q, gas);
+  // A uniform flow must stay uniform: its worst deviation over every step, not only the last.
+  const bool free_stream = f.exact.kind == flow::ExactKind::free_stream;
+  const mgfv::Conserved q_inf = gas.conserved(f.initial);
+  const auto deviation = [&](const mgfv::States& state) {
+    return state.cols() > 0 ? (state.colwise() - q_inf).cwiseAbs().maxCoeff() : 0.0;
+  };
+  if (free_stream) s.max_freestream_deviation = deviation(q);
 
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), conditions, f.op);
+  OutputDir out(options.out_dir);
+  const std::unique_ptr<flow::VtkSeries> series = g.vtk_series();
+  double t_old = 0.0;
+  series->write(out, 0, 0.0, g.nodes(0.0), q, gas);
+
   Progress progress;
   const int log_every = steps <= 50 ? 1 : (steps + 19) / 20;
-  double t_old = 0.0;
   int done = 0;
   mgfv::States trial;
   for (int n = 1; n <= steps; ++n) {
     const double t_new = n == steps ? f.end_time : n * f.dt;
     try {
-      const Eigen::Matrix3Xd x_new = motion.at(t_new);
-      op.begin_step(x_old, x_new, t_new - t_old, q);
-      const auto& vol = op.geometry().volume_new;
-      if (const auto worst = std::min_element(vol.begin(), vol.end()); worst != vol.end() && !(*worst > 0.0)) {
-        throw std::runtime_error(fmt::format("the {} motion turns cell {} inside out (volume {:.3e})",
-                                             f.motion.kind_name, std::distance(vol.begin(), worst), *worst));
-      }
+      g.begin_step(t_old, t_new, q);
       trial = q;
-      const mgfv::InnerReport r = mgfv::solve_step(op, trial, f.dual);
+      const mgfv::InnerReport r = mgfv::solve_step(g.op(), trial, f.dual);
       if (const auto bad = unphysical_cell(trial, gas)) {
         const mgfv::Conserved state = trial.col(*bad);
         const mgfv::Primitive w = gas.primitive(state);
         throw Unphysical(fmt::format("{} at the end of the step; velocity ({:.6g}, {:.6g}, {:.6g}), pressure {:.6g}",
-                                     mgfv::FlowError(*bad, cells_at(mesh, x_new).centre.col(*bad), state).what(),
+                                     placed(mgfv::FlowError(*bad, g.cells_at(t_new).centre.col(*bad), state), g),
                                      w.u.x(), w.u.y(), w.u.z(), w.p));
       }
       q = trial;
-      x_old = x_new;
       t_old = t_new;
       done = n;
       s.inner.add(r);
-      for (flow::WallRecord& w : s.walls) {
-        const auto loads = op.wall_loads(mesh.find_tag(w.tag), Eigen::Vector3d::Zero());
-        w.work += loads.work;
-        w.force_end = loads.force;
+      g.step_accepted();
+      if (free_stream) s.max_freestream_deviation = std::max(*s.max_freestream_deviation, deviation(q));
+      for (std::size_t k = 0; k < s.walls.size(); ++k) {
+        const auto loads = g.op().wall_loads(g.walls()[k].tag, Eigen::Vector3d::Zero());
+        s.walls[k].work += loads.work;
+        s.walls[k].force_end = loads.force;
       }
       const bool loud = n % log_every == 0 || n == steps;
       if (loud) progress.clear();
@@ -357,11 +426,11 @@ int run_flow(const CommandOptions& options) {
                   t_new, r.iterations, r.first_residual, r.final_residual,
                   r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, mgfv::to_string(r.stop));
       progress.show(n, steps, t_new, f.end_time);
-      if (n % f.every == 0 || n == steps) series.write(out, n, t_new, x_old, q, gas);
+      if (n % f.every == 0 || n == steps) series->write(out, n, t_new, g.nodes(t_new), q, gas);
     } catch (const mgfv::FlowError& e) {
       s.status = "diverged";
       s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}), inner iteration at the half level: {}", n, steps,
-                              t_old, t_new, e.what());
+                              t_old, t_new, placed(e, g));
       s.failed_step = n;
       break;
     } catch (const Unphysical& e) {
@@ -382,15 +451,16 @@ int run_flow(const CommandOptions& options) {
   // What was reached: the last good state, written whatever happened.
   s.steps = done;
   s.final_time = t_old;
-  const CellsAt cells = cells_at(mesh, x_old);
+  const CellsAt cells = g.cells_at(t_old);
   s.end = flow::totals(cells.volume, q);
   s.mesh.volume_end = 0.0;
   for (double v : cells.volume) s.mesh.volume_end += v;
   s.error = error_norms(f, cells, q, t_old);
-  if (series.last_step() != done) series.write(out, done, t_old, x_old, q, gas);
-  series.write_index(out);
-  s.vtu_files = series.files();
-  s.last_saved_step = series.last_step();
+  g.add_to(s);
+  if (series->last_step() != done) series->write(out, done, t_old, g.nodes(t_old), q, gas);
+  series->write_index(out);
+  s.vtu_files = series->files();
+  s.last_saved_step = series->last_step();
   if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);
   s.cells_csv = f.cells_csv;
   flow::write_summary(s, out.file("summary.json"));

@@ -14,6 +14,7 @@
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
@@ -54,30 +55,47 @@ struct VtkSeries::Grid {
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> rho, velocity, pressure, mach, time;
   vtkNew<vtkUnsignedCharArray> cell_type;
+  vtkNew<vtkIntArray> domain;
 };
 
-VtkSeries::VtkSeries(const mgfv::Mesh& mesh) : grid_(std::make_unique<Grid>()) {
+VtkSeries::VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, bool domain_array)
+    : grid_(std::make_unique<Grid>()) {
   Grid& g = *grid_;
-  const mgfv::Index n = mesh.num_cells();
+  vtkIdType n = 0, nodes_total = 0, connectivity = 0;
+  for (const mgfv::Mesh* mesh : meshes) {
+    n += mesh->num_cells();
+    nodes_total += mesh->num_nodes();
+    connectivity += static_cast<vtkIdType>(mesh->cell_node_indices().size());
+  }
   vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(n, static_cast<vtkIdType>(mesh.cell_node_indices().size()));
-  std::vector<int> types(static_cast<std::size_t>(n));
+  cells->AllocateExact(n, connectivity);
+  std::vector<int> types;
+  types.reserve(static_cast<std::size_t>(n));
   g.cell_type->SetName("cell_type");
   g.cell_type->SetNumberOfTuples(n);
+  g.domain->SetName("domain");
+  g.domain->SetNumberOfTuples(domain_array ? n : 0);
   std::array<vtkIdType, 8> ids{};
-  for (mgfv::Index c = 0; c < n; ++c) {
-    const mgfv::CellType t = mesh.cell_type(c);
-    const std::span<const mgfv::Index> nodes = mesh.cell_nodes(c);
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      // VTK's wedge lists each triangle the other way round (mesh.hpp); the map is its own inverse.
-      ids[k] = t == mgfv::CellType::prism ? nodes[static_cast<std::size_t>(mgfv::vtk_wedge_to_prism[k])] : nodes[k];
+  vtkIdType cell = 0, node_offset = 0;
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    const mgfv::Mesh& mesh = *meshes[k];
+    for (mgfv::Index c = 0; c < mesh.num_cells(); ++c, ++cell) {
+      const mgfv::CellType t = mesh.cell_type(c);
+      const std::span<const mgfv::Index> nodes = mesh.cell_nodes(c);
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        // VTK's wedge lists each triangle the other way round (mesh.hpp); the map is its own inverse.
+        ids[i] = node_offset +
+                 (t == mgfv::CellType::prism ? nodes[static_cast<std::size_t>(mgfv::vtk_wedge_to_prism[i])] : nodes[i]);
+      }
+      cells->InsertNextCell(static_cast<vtkIdType>(nodes.size()), ids.data());
+      types.push_back(vtk_type(t));
+      g.cell_type->SetValue(cell, static_cast<unsigned char>(t));
+      if (domain_array) g.domain->SetValue(cell, static_cast<int>(k));
     }
-    cells->InsertNextCell(static_cast<vtkIdType>(nodes.size()), ids.data());
-    types[static_cast<std::size_t>(c)] = vtk_type(t);
-    g.cell_type->SetValue(c, static_cast<unsigned char>(t));
+    node_offset += mesh.num_nodes();
   }
   g.points->SetDataTypeToDouble();
-  g.points->SetNumberOfPoints(mesh.num_nodes());
+  g.points->SetNumberOfPoints(nodes_total);
   g.grid->SetPoints(g.points);
   g.grid->SetCells(types.data(), cells);
   const auto scalar = [&](vtkDoubleArray* a, const char* name, int components) {
@@ -91,6 +109,7 @@ VtkSeries::VtkSeries(const mgfv::Mesh& mesh) : grid_(std::make_unique<Grid>()) {
   scalar(g.pressure, "p", 1);
   scalar(g.mach, "Mach", 1);
   g.grid->GetCellData()->AddArray(g.cell_type);
+  if (domain_array) g.grid->GetCellData()->AddArray(g.domain);
   g.time->SetName("TimeValue");
   g.time->SetNumberOfTuples(1);
   g.grid->GetFieldData()->AddArray(g.time);
@@ -186,6 +205,44 @@ void write_totals(JsonWriter& j, const Totals& t) {
   j.end_object();
 }
 
+void write_closure(JsonWriter& j, const char* key, const ClosureWorst& c) {
+  j.key(key).begin_object();
+  j.key("area").value(c.area).key("swept").value(c.swept);
+  j.end_object();
+}
+
+// A tree's domains and its interfaces (one per child): the interface closure errors are the
+// largest over the run of max_f |sum of face f's sub-face normals - its own| / |its area|
+// (the swept part relative to |area|^{3/2}), on the child's side and the parent's.
+void write_tree(JsonWriter& j, const FlowSummary& s) {
+  j.key("domains").begin_array();
+  for (const DomainRecord& d : s.domains) {
+    j.begin_object();
+    j.key("name").value(d.name).key("parent");
+    if (d.parent.empty()) {
+      j.null();
+    } else {
+      j.value(d.parent);
+    }
+    j.key("shape").value(d.shape).key("mesh").value(d.mesh).key("cells").value(d.cells);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("interfaces").begin_array();
+  for (const InterfaceRecord& i : s.interfaces) {
+    j.begin_object();
+    j.key("child").value(i.child).key("parent").value(i.parent).key("steps").value(i.steps);
+    write_closure(j, "closure_error_child_side", i.after_child);
+    write_closure(j, "closure_error_parent_side", i.after_parent);
+    write_closure(j, "closure_error_before_correction_child_side", i.before_child);
+    write_closure(j, "closure_error_before_correction_parent_side", i.before_parent);
+    j.key("sub_faces_min").value(i.sub_faces_min).key("sub_faces_max").value(i.sub_faces_max);
+    j.key("area_child_side").value(i.area_child).key("area_parent_side").value(i.area_parent);
+    j.end_object();
+  }
+  j.end_array();
+}
+
 }  // namespace
 
 void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
@@ -234,6 +291,17 @@ void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
   j.key("momentum_change").array({dp.x(), dp.y(), dp.z()});
   j.end_object();
 
+  // The figures a run is judged by, at the top level: a uniform flow's worst deviation over
+  // the steps (null unless [exact] kind = "free_stream"), and the totals' change.
+  j.key("max_freestream_deviation");
+  if (s.max_freestream_deviation) {
+    j.value(*s.max_freestream_deviation);
+  } else {
+    j.null();
+  }
+  j.key("mass_relative_change").value(relative_change(s.start.mass, s.end.mass));
+  j.key("energy_relative_change").value(relative_change(s.start.energy, s.end.energy));
+
   const InnerStatistics& in = s.inner;
   j.key("inner_iterations").begin_object();
   j.key("mean").value(in.mean_iterations()).key("max").value(in.max_iterations);
@@ -267,6 +335,8 @@ void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
     j.end_object();
   }
   j.end_object();
+
+  if (!s.domains.empty()) write_tree(j, s);
 
   j.key("outputs").begin_object();
   j.key("vtu_files").value(s.vtu_files).key("last_saved_step").value(s.last_saved_step);

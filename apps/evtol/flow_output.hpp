@@ -1,6 +1,7 @@
 #pragma once
 // What `evtol flow` writes: a VTK time series (flow/step_NNNNNN.vtu per saved step, indexed by
 // flow.pvd, readable by ParaView), cells.csv at the end on request, and summary.json.
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -22,10 +23,13 @@ namespace evtol::app::flow {
 /// The cells of a mesh as a VTK unstructured grid, one .vtu per saved step: the node positions
 /// at that time and the cell data rho, velocity (3 components), p, Mach and cell_type (0 tetra,
 /// 1 pyramid, 2 prism, 3 hexa, as mgfv::CellType). Prisms are written as VTK_WEDGE through
-/// mgfv::vtk_wedge_to_prism.
+/// mgfv::vtk_wedge_to_prism. Several meshes (the domains of a tree) are written side by side
+/// in one grid, their nodes and cells in the order given, with a cell array `domain` (the
+/// mesh's index) when `domain_array` is set.
 class VtkSeries {
  public:
-  explicit VtkSeries(const mgfv::Mesh& mesh);
+  explicit VtkSeries(const mgfv::Mesh& mesh) : VtkSeries(std::vector<const mgfv::Mesh*>{&mesh}, false) {}
+  VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, bool domain_array);
   ~VtkSeries();
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
@@ -94,6 +98,30 @@ struct WallRecord {
   Eigen::Vector3d force_end = Eigen::Vector3d::Zero();
 };
 
+/// A domain of a tree.
+struct DomainRecord {
+  std::string name, parent, shape, mesh;  // parent empty for the root; mesh: generator or file
+  int cells = 0;
+};
+
+/// A sliding interface over the run: the worst closure errors of its sub-faces' 4-D normals
+/// on either side, after the correction (what the fluxes use) and before it (the geometric
+/// estimate), the sub-face counts and the two sides' areas (of the last step).
+struct ClosureWorst {
+  double area = 0.0, swept = 0.0;
+  void add(double a, double s) {
+    area = std::max(area, a);
+    swept = std::max(swept, s);
+  }
+};
+struct InterfaceRecord {
+  std::string child, parent;
+  ClosureWorst after_child, after_parent, before_child, before_parent;
+  int sub_faces_min = 0, sub_faces_max = 0;
+  double area_child = 0.0, area_parent = 0.0;
+  int steps = 0;
+};
+
 struct FlowSummary {
   std::string case_name, source;
   std::string status = "completed";  // or "diverged", "failed"
@@ -109,6 +137,9 @@ struct FlowSummary {
   InnerStatistics inner;
   std::optional<ErrorNorms> error;
   std::vector<WallRecord> walls;
+  std::optional<double> max_freestream_deviation;  // exact kind free_stream: max |q - q_inf| over the steps
+  std::vector<DomainRecord> domains;               // a tree case's
+  std::vector<InterfaceRecord> interfaces;         // a tree case's, one per child
   int vtu_files = 0;
   int last_saved_step = -1;
   bool cells_csv = false;

@@ -49,10 +49,9 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "more log output");
   app.add_flag("-q,--quiet", quiet, "warnings and errors only");
 
-  CommandOptions tune, mesh, flow;
+  CommandOptions tune, flow;
   evtol::app::FlyOptions fly;
-  std::string aero = "blades";
-  std::string preset = "tiny";
+  evtol::app::MeshOptions mesh;
   CLI::App* fly_cmd = app.add_subcommand("fly", "fly the takeoff -> climb -> yaw scenario");
   fly_cmd->add_option("CASE", fly.case_paths, "TOML case files, flown in turn and overlaid (default: the embedded alt12 case)")
       ->check(CLI::ExistingFile);
@@ -67,9 +66,21 @@ int main(int argc, char** argv) {
       ->default_val("model");
   CLI::App* tune_cmd = add_command(app, "tune", "tune the PD gains on the linear SISO models (Eqs. 9-14)", tune,
                                    "out/tune");
-  CLI::App* mesh_cmd = add_command(app, "mesh", "generate the eleven-domain grid of the aircraft", mesh, "out/mesh");
-  mesh_cmd->add_option("--preset", preset, "grid resolution")->check(CLI::IsMember({"tiny", "coarse", "paper"}));
-  mesh_cmd->add_option("--aero", aero, "propeller domains")->check(CLI::IsMember({"blades", "disk"}));
+  CLI::App* mesh_cmd = app.add_subcommand("mesh", "generate the eleven-domain grid of the aircraft");
+  mesh_cmd->add_option("CASE", mesh.case_path, "TOML case file (default: the embedded alt12 case)")
+      ->check(CLI::ExistingFile);
+  mesh_cmd->add_option("--out", mesh.out_dir, "output folder (replaced as a whole when the run succeeds)")
+      ->default_val("out/mesh");
+  mesh_cmd->add_option("--set", mesh.overrides, "override a case value, e.g. --set grid.start_angle_deg=12")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->type_name("KEY=VALUE");
+  mesh_cmd->add_option("--preset", mesh.preset, "grid resolution: tiny (tests), coarse (a laptop run), paper (Table 2)")
+      ->check(CLI::IsMember({"tiny", "coarse", "paper"}))
+      ->default_val("tiny");
+  mesh_cmd->add_option("--aero", mesh.aero, "propeller domains: blades (resolved rotors) or disk (empty, for actuator disks)")
+      ->check(CLI::IsMember({"blades", "disk"}))
+      ->default_val("blades");
   CLI::App* flow_cmd = add_command(app, "flow", "run a nondimensional flow case on a moving grid", flow, "out/flow");
 
   try {
@@ -83,7 +94,10 @@ int main(int argc, char** argv) {
   try {
     if (*tune_cmd) return evtol::app::run_tune(tune);
     if (*fly_cmd) return evtol::app::run_fly(fly);
-    if (*mesh_cmd) return evtol::app::report_unavailable("mesh", "build the aircraft's eleven-domain grid with gmsh");
+    if (*mesh_cmd) {
+      mesh.gmsh_messages = verbose;
+      return evtol::app::run_mesh(mesh);
+    }
     if (*flow_cmd) return evtol::app::run_flow(flow);
   } catch (const evtol::app::CaseError& e) {
     fmt::print(stderr, "error: {}\n", e.what());

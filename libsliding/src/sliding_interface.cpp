@@ -118,7 +118,7 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
     const double length = (c.end1 - c.end0).norm();
     Sub& s = subs[{fa, fb}];
     if (s.weight == 0.0) ++bridges;
-    const double w = 1e-3 * length * std::sqrt(a.half_area[c.tri_a]);
+    const double w = 0.1 * length * std::sqrt(a.half_area[c.tri_a]);
     s.weight += w;
     s.moment += w * 0.5 * (c.end0 + c.end1);
     groups.join(fa, na + fb);

@@ -36,7 +36,6 @@ evtol_cli_test("bad override" CODE 2 OUT ${_work}/bad5
 evtol_cli_test("unknown override" CODE 2 OUT ${_work}/bad6 REGEX "--set tune\\.yaw\\.step=1: unknown key 'tune\\.yaw\\.step'"
                ARGS tune --set tune.yaw.step=1 --out ${_work}/bad6)
 evtol_cli_test("missing case file" CODE 2 REGEX "CASE" ARGS tune ${_cases}/no_such_case.toml)
-evtol_cli_test("mesh is not available yet" CODE 3 REGEX "not available in this build" ARGS mesh)
 evtol_cli_test("flow without a case says it needs one" CODE 3 REGEX "not available in this build" ARGS flow)
 evtol_cli_test("fly --aero disk is not available yet" CODE 3 REGEX "not available in this build"
                ARGS fly --aero disk --out ${_work}/fly-disk)

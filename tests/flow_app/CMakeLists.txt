@@ -92,3 +92,95 @@ set_tests_properties("flow cli: diverged run keeps the last good state" PROPERTI
                      FIXTURES_REQUIRED flow_diverged
                      PASS_REGULAR_EXPRESSION "\"status\": \"diverged\".*\"failed_step\": 1.*\"last_saved_step\": 0")
 set_tests_properties("flow cli: diverged run wrote its series" PROPERTIES LABELS unit FIXTURES_REQUIRED flow_diverged)
+
+# Trees of sliding domains (the [domain.<name>] layout). Each example runs shortened; its
+# summary.json is then checked against bounds by check_summary.cmake (a fixture keeps the order).
+function(flow_summary_test name dir fixture)
+  add_test(NAME "flow cli: ${name}" COMMAND ${CMAKE_COMMAND} -DSUMMARY=${dir}/summary.json "-DCHECKS=${ARGN}"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.cmake)
+  set_tests_properties("flow cli: ${name}" PROPERTIES LABELS unit FIXTURES_REQUIRED ${fixture})
+endfunction()
+set(_checks_at_round_off
+    "max_freestream_deviation<=1e-12|mass_relative_change<=1e-13|energy_relative_change<=1e-13")
+foreach(i 0 1)
+  string(APPEND _checks_at_round_off "|interfaces/${i}/closure_error_child_side/area<=1e-12"
+         "|interfaces/${i}/closure_error_child_side/swept<=1e-12"
+         "|interfaces/${i}/closure_error_parent_side/area<=1e-12"
+         "|interfaces/${i}/closure_error_parent_side/swept<=1e-12"
+         "|interfaces/${i}/closure_error_before_correction_child_side/area>=1e-6"
+         "|interfaces/${i}/sub_faces_min>=100|interfaces/${i}/area_child_side>=1")
+endforeach()
+
+# Three levels in a uniform flow, 20 steps: the flow stays uniform, every interface closes.
+evtol_cli_test("three levels of rotating interfaces keep a uniform flow" CODE 0 OUT ${_work}/rotating
+                FILES flow.pvd flow/step_000000.vtu flow/step_000020.vtu summary.json
+                REGEX "1246 cells in 3 domains.*max free-stream deviation [0-9.]+e-(1[3-9]|[2-9][0-9]).*interface sphere \\| box: .*interface cylinder \\| sphere: "
+                ARGS flow ${_examples}/rotating_interfaces.toml --set time.end_time=1.0 --out ${_work}/rotating)
+set_tests_properties("flow cli: three levels of rotating interfaces keep a uniform flow" PROPERTIES
+                     FIXTURES_SETUP flow_rotating)
+flow_summary_test("three levels: the summary's figures are at round-off" ${_work}/rotating flow_rotating
+                  "${_checks_at_round_off}|domains/2/cells>=100|interfaces/1/steps>=20")
+add_test(NAME "flow cli: three levels: the .vtu holds every domain's cells" COMMAND ${CMAKE_COMMAND} -E cat
+         ${_work}/rotating/flow/step_000020.vtu)
+set_tests_properties("flow cli: three levels: the .vtu holds every domain's cells" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED flow_rotating
+                     PASS_REGULAR_EXPRESSION "NumberOfCells=\"1246\".*Name=\"domain\"")
+
+# Sod across the rotating cylinder, 5 steps: the error against the exact solution is printed.
+evtol_cli_test("sod across a rotating interface" CODE 0 OUT ${_work}/sod-interface
+                FILES flow.pvd flow/step_000005.vtu summary.json
+                REGEX "6144 cells in 2 domains.*l1_rho [0-9.]+e-0[23].*interface cylinder \\| tube: "
+                ARGS flow ${_examples}/sod_across_interface.toml --set time.end_time=0.05 --out ${_work}/sod-interface)
+set_tests_properties("flow cli: sod across a rotating interface" PROPERTIES FIXTURES_SETUP flow_sod_interface)
+# Both sides close (the overlaps fall into two halves joined by bridges here); the totals of the
+# closed tube change only by the inner residuals.
+flow_summary_test("sod across a rotating interface: closure and totals" ${_work}/sod-interface flow_sod_interface
+                  "interfaces/0/closure_error_parent_side/area<=1e-12|interfaces/0/closure_error_parent_side/swept<=1e-12"
+                  "interfaces/0/closure_error_child_side/area<=1e-12|interfaces/0/closure_error_child_side/swept<=1e-12"
+                  "mass_relative_change<=1e-5|error/l1_rho<=0.05|error/l1_rho>=1e-4")
+
+# The closed box with a pulse, 5 steps with the inner loop to round-off: the totals stay.
+evtol_cli_test("a pulse in a closed box with turning domains" CODE 0 OUT ${_work}/pulse
+                FILES flow.pvd flow/step_000005.vtu summary.json
+                ARGS flow ${_examples}/pulse_closed_box.toml --set time.end_time=0.25 --out ${_work}/pulse)
+set_tests_properties("flow cli: a pulse in a closed box with turning domains" PROPERTIES FIXTURES_SETUP flow_pulse)
+flow_summary_test("a pulse in a closed box: the totals stay" ${_work}/pulse flow_pulse
+                  "mass_relative_change<=1e-13|energy_relative_change<=1e-13"
+                  "interfaces/0/closure_error_child_side/area<=1e-12|interfaces/1/closure_error_parent_side/area<=1e-12")
+
+# Bad trees: exit 2, nothing written, the message names the key and the reason.
+evtol_cli_test("a tree: refuses an unknown parent" CODE 2 OUT ${_work}/tree-parent
+                REGEX "key 'domain\\.cylinder\\.parent': no domain called 'hub' \\(the domains: box, cylinder, sphere\\)"
+                ARGS flow ${_examples}/rotating_interfaces.toml --set domain.cylinder.parent=hub --out ${_work}/tree-parent)
+evtol_cli_test("a tree: refuses a cylinder whose interface tag its mesh lacks" CODE 2 OUT ${_work}/tree-tag
+                REGEX "rotating_interfaces\\.toml:[0-9]+: key 'domain\\.cylinder\\.tag_in_self': 'interface_parent' is not a tag of the mesh of domain 'cylinder' \\(its tags: rim\\)"
+                ARGS flow ${_examples}/rotating_interfaces.toml --set domain.cylinder.mesh.surface_tag=rim
+                     --out ${_work}/tree-tag)
+evtol_cli_test("a tree: refuses a condition for an interface tag" CODE 2 OUT ${_work}/tree-interface-bc
+                REGEX "key 'boundary\\.sphere\\.interface_parent': tag 'interface_parent' of domain 'sphere' is its interface with 'box', which the tree couples: it takes no boundary condition"
+                ARGS flow ${_examples}/rotating_interfaces.toml --set boundary.sphere.interface_parent.kind=slip_wall
+                     --out ${_work}/tree-interface-bc)
+evtol_cli_test("a tree: refuses a tag without a condition" CODE 2 OUT ${_work}/tree-missing
+                REGEX "tree_missing_condition\\.toml: domain 'box': its boundary tag top has no boundary condition: add \\[boundary\\.box\\.top\\]"
+                ARGS flow ${_cases}/tree_missing_condition.toml --out ${_work}/tree-missing)
+evtol_cli_test("a tree: refuses a hole that is not the child's surface" CODE 2 OUT ${_work}/tree-hole
+                REGEX "key 'domain\\.sphere\\.tag_in_parent': the hole 'interface_sphere' in domain 'box' is a sphere of radius 0\\.6 .*must be the same surface"
+                ARGS flow ${_examples}/rotating_interfaces.toml --set domain.sphere.mesh.outer.radius=0.55
+                     --out ${_work}/tree-hole)
+evtol_cli_test("a tree: refuses single-domain conditions" CODE 2 OUT ${_work}/tree-single-bc
+                REGEX "key 'boundary\\.far': no domain called 'far' .*\\[boundary\\.<domain>\\.<tag>\\]"
+                ARGS flow ${_examples}/rotating_interfaces.toml --set boundary.far.kind=far_field --out ${_work}/tree-single-bc)
+evtol_cli_test("a tree: runs once every tag has a condition" CODE 0 OUT ${_work}/tree-complete FILES summary.json
+                REGEX "interface ball \\| box: "
+                ARGS flow ${_cases}/tree_missing_condition.toml --set boundary.box.top.kind=slip_wall
+                     --out ${_work}/tree-complete)
+
+# A tree run that turns unphysical names the composite cell and its domain's own.
+set(_tree_diverged ${_work}/tree-diverged)
+add_test(NAME "flow cli: tree diverged run, clean" COMMAND ${CMAKE_COMMAND} -E rm -rf ${_tree_diverged})
+set_tests_properties("flow cli: tree diverged run, clean" PROPERTIES LABELS unit FIXTURES_SETUP flow_tree_diverged_clean)
+evtol_cli_test("a diverged tree run names the domain and its cell" CODE 1
+                REGEX "error: step 1 of 2 [^:]*: unphysical flow state in cell [0-9]+ \\(cell [0-9]+ of domain '(tube|cylinder)'\\) at"
+                ARGS flow ${_examples}/sod_across_interface.toml --set time.dt=0.1 --out ${_tree_diverged})
+set_tests_properties("flow cli: a diverged tree run names the domain and its cell" PROPERTIES
+                     FIXTURES_REQUIRED flow_tree_diverged_clean)

@@ -330,6 +330,25 @@ Eigen::Vector3d propeller_centre_m(const AircraftGeometry& g, int number) {
           place.side == control::Side::starboard ? g.pair_half_z_m : -g.pair_half_z_m};
 }
 
+double blade_half_height_m(const RotorParams& rotor) { return blade_half_height(rotor); }
+
+double hub_half_height_m(const AircraftGeometry& geometry) { return hub_half_height(geometry); }
+
+ArmAxis front_starboard_arm_axis(const AircraftGeometry& g) {
+  const FuselageParams& f = g.fuselage;
+  const double t = (g.arms.centre_y_m - f.centre_y_m) / f.semi_axes_m.y();
+  const double k = std::sqrt(std::max(0.0, 1.0 - t * t));
+  const Eigen::Vector2d q = closest_point_on_ellipse(k * f.semi_axes_m.x(), k * f.semi_axes_m.z(),
+                                                     Eigen::Vector2d(g.pair_half_x_m, g.pair_half_z_m));
+  return {Eigen::Vector3d(q.x(), g.arms.centre_y_m, q.y()),
+          Eigen::Vector3d(g.pair_half_x_m, g.arms.centre_y_m, g.pair_half_z_m)};
+}
+
+double lowest_point_y_m(const AircraftGeometry& g) {
+  return std::min({g.fuselage.centre_y_m - g.fuselage.semi_axes_m.y(), g.pair_mid_y_m - hub_half_height(g),
+                   lower_plane_y(g) - blade_half_height(g.rotor)});
+}
+
 void validate(const AircraftGeometry& g) {
   const FuselageParams& f = g.fuselage;
   const RotorParams& r = g.rotor;

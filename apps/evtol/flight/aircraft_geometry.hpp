@@ -97,6 +97,29 @@ rigid::Surface fuselage_surface(const AircraftGeometry& geometry);
 // Throws std::invalid_argument for a number outside 1..8.
 Eigen::Vector3d propeller_centre_m(const AircraftGeometry& geometry, int number);
 
+// ---- Shared with the grid generator (apps/evtol/grid), so that the surface model, the mass model
+// and the grid are built from one description. None of these validates.
+
+// Half the vertical extent of a blade section (chord c, thickness t c) pitched by the larger twist:
+// c (sin θ + t cos θ) / 2.
+double blade_half_height_m(const RotorParams& rotor);
+
+// Half the height of a coaxial pair's hub: it reaches hub_radius beyond each rotor plane.
+double hub_half_height_m(const AircraftGeometry& geometry);
+
+// The front-starboard arm's axis: from the point where it meets the fuselage wall (at arm height,
+// the wall point closest to the hub axis) to the hub axis. The other three are its mirror images
+// in x = 0 and z = 0.
+struct ArmAxis {
+  Eigen::Vector3d wall_point_m;
+  Eigen::Vector3d hub_point_m;
+};
+ArmAxis front_starboard_arm_axis(const AircraftGeometry& geometry);
+
+// The height of the aircraft's lowest point: the smooth fuselage, the hubs and the blades (pitched
+// sections of the lower rotors), in geometry coordinates.
+double lowest_point_y_m(const AircraftGeometry& geometry);
+
 struct AircraftMassModel {
   // Mass and full inertia tensor about the centre of mass; body axes = geometry axes.
   rigid::Model model;
