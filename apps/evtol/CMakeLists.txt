@@ -40,6 +40,14 @@ target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplu
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)
 
+# The coupled CFD flight: the grid as a domain tree, the domains' motions for a pose of the
+# aircraft. No printing: the app and the tests share it.
+add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp)
+target_include_directories(evtol_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evtol_cfd PUBLIC evtol_grid evtol_app_core evtol::sliding PRIVATE fmt::fmt)
+target_compile_features(evtol_cfd PUBLIC cxx_std_20)
+evtol_warnings(evtol_cfd)
+
 add_executable(evtol_app
   main.cpp
   figure.cpp

@@ -34,6 +34,8 @@ EulerOperator::EulerOperator(SolverTopology topology, std::vector<BoundaryCondit
     throw std::invalid_argument("EulerOperator: the topology has no cell-to-face lists");
   }
   own_faces_ = topology_.faces();
+  gap_tag_ = static_cast<std::int32_t>(conditions_.size());
+  conditions_.push_back(BoundaryCondition{BoundaryKind::slip_wall, {}});
   for (std::int32_t f = 0; f < own_faces_; ++f) {
     if (topology_.neighbour[f] < 0 && conditions_[topology_.boundary_tag[f]].kind == BoundaryKind::interface) {
       has_interface_faces_ = true;
@@ -72,23 +74,22 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
   }
   auto& t = topology_;
   for (std::int32_t k = 0; k < m; ++k) {
-    for (const std::int32_t c : {cf.cell_a[k], cf.cell_b[k]}) {
-      if (c < 0 || c >= t.cells) {
-        throw std::invalid_argument(
-            fmt::format("EulerOperator::set_coupling_faces: coupling face {} names cell {} of {}", k, c, t.cells));
-      }
+    const std::int32_t a = cf.cell_a[k], b = cf.cell_b[k];
+    if (a < 0 || a >= t.cells || b < -1 || b >= t.cells) {
+      throw std::invalid_argument(fmt::format("EulerOperator::set_coupling_faces: coupling face {} names cell {} of {}",
+                                              k, a < 0 || a >= t.cells ? a : b, t.cells));
     }
   }
   drop_coupling_faces();
   const std::int32_t nf = own_faces_ + m;
   t.owner.insert(t.owner.end(), cf.cell_a.begin(), cf.cell_a.end());
   t.neighbour.insert(t.neighbour.end(), cf.cell_b.begin(), cf.cell_b.end());
-  t.boundary_tag.resize(static_cast<std::size_t>(nf), -1);
+  for (std::int32_t k = 0; k < m; ++k) t.boundary_tag.push_back(cf.cell_b[k] < 0 ? gap_tag_ : -1);
   // The cells' lists: own faces first, then their coupling faces in coupling order.
   std::vector<std::int32_t> count(static_cast<std::size_t>(t.cells) + 1, 0);
   for (std::int32_t k = 0; k < m; ++k) {
     ++count[cf.cell_a[k] + 1];
-    ++count[cf.cell_b[k] + 1];
+    if (cf.cell_b[k] >= 0) ++count[cf.cell_b[k] + 1];
   }
   std::vector<std::int32_t> offset(static_cast<std::size_t>(t.cells) + 1, 0);
   for (std::int32_t c = 0; c < t.cells; ++c) {
@@ -103,7 +104,7 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
   }
   for (std::int32_t k = 0; k < m; ++k) {
     faces[fill[cf.cell_a[k]]++] = own_faces_ + k;
-    if (cf.cell_b[k] != cf.cell_a[k]) faces[fill[cf.cell_b[k]]++] = own_faces_ + k;
+    if (cf.cell_b[k] >= 0 && cf.cell_b[k] != cf.cell_a[k]) faces[fill[cf.cell_b[k]]++] = own_faces_ + k;
   }
   t.cell_face_offset = std::move(offset);
   t.cell_faces = std::move(faces);

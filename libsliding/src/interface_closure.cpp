@@ -36,7 +36,8 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     throw std::invalid_argument("close_sub_faces: inconsistent sizes");
   }
   for (std::int32_t s = 0; s < m; ++s) {
-    if (g.face_a[s] < 0 || g.face_a[s] >= na || g.face_b[s] < 0 || g.face_b[s] >= nb || !(g.weight[s] > 0.0)) {
+    if (g.face_a[s] < -1 || g.face_a[s] >= na || g.face_b[s] < -1 || g.face_b[s] >= nb ||
+        (g.face_a[s] == -1 && g.face_b[s] == -1) || !(g.weight[s] > 0.0)) {
       throw std::invalid_argument(fmt::format("close_sub_faces: sub-face {} has faces ({}, {}) or weight {}", s,
                                               g.face_a[s], g.face_b[s], g.weight[s]));
     }
@@ -46,9 +47,12 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
   Normals4 rhs(4, n);
   rhs.leftCols(na) = target_a;
   rhs.rightCols(nb) = -target_b;
+  // Node of a sub-face's side-a face, side-b face (-1 for none).
+  const auto node_a = [&](std::int32_t s) { return g.face_a[s]; };
+  const auto node_b = [&](std::int32_t s) { return g.face_b[s] < 0 ? -1 : na + g.face_b[s]; };
   for (std::int32_t s = 0; s < m; ++s) {
-    rhs.col(g.face_a[s]) -= normals.col(s);
-    rhs.col(na + g.face_b[s]) += normals.col(s);
+    if (node_a(s) >= 0) rhs.col(node_a(s)) -= normals.col(s);
+    if (node_b(s) >= 0) rhs.col(node_b(s)) += normals.col(s);
   }
   // Connected components by union–find; the smallest node of each is held at zero.
   std::vector<std::int32_t> root(static_cast<std::size_t>(n));
@@ -58,13 +62,19 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     return k;
   };
   for (std::int32_t s = 0; s < m; ++s) {
-    const std::int32_t u = find(g.face_a[s]), v = find(na + g.face_b[s]);
+    if (node_a(s) < 0 || node_b(s) < 0) continue;
+    const std::int32_t u = find(node_a(s)), v = find(node_b(s));
     if (u != v) root[std::max(u, v)] = std::min(u, v);
+  }
+  std::vector<char> grounded(static_cast<std::size_t>(n), 0);
+  for (std::int32_t s = 0; s < m; ++s) {
+    if (node_a(s) < 0) grounded[find(node_b(s))] = 1;
+    if (node_b(s) < 0) grounded[find(node_a(s))] = 1;
   }
   std::vector<std::int32_t> unknown(static_cast<std::size_t>(n), -1);
   std::int32_t nu = 0;
   for (std::int32_t k = 0; k < n; ++k) {
-    if (find(k) != k) unknown[k] = nu++;
+    if (find(k) != k || grounded[k]) unknown[k] = nu++;
   }
   Eigen::Matrix<double, 4, Eigen::Dynamic> potential = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
   if (nu > 0) {
@@ -79,7 +89,7 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     std::vector<double> diagonal(static_cast<std::size_t>(nu), 0.0);
     std::size_t nz = 0;
     for (std::int32_t s = 0; s < m; ++s) {
-      const std::int32_t u = unknown[g.face_a[s]], v = unknown[na + g.face_b[s]];
+      const std::int32_t u = node_a(s) < 0 ? -1 : unknown[node_a(s)], v = node_b(s) < 0 ? -1 : unknown[node_b(s)];
       if (u >= 0) diagonal[u] += g.weight[s];
       if (v >= 0) diagonal[v] += g.weight[s];
       if (u >= 0 && v >= 0) {
@@ -128,14 +138,19 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     }
   }
   for (std::int32_t s = 0; s < m; ++s) {
-    normals.col(s) += g.weight[s] * (potential.col(g.face_a[s]) - potential.col(na + g.face_b[s]));
+    Eigen::Vector4d change = Eigen::Vector4d::Zero();
+    if (node_a(s) >= 0) change += potential.col(node_a(s));
+    if (node_b(s) >= 0) change -= potential.col(node_b(s));
+    normals.col(s) += g.weight[s] * change;
   }
 }
 
 ClosureError closure_error(const ClosureGraph& g, const Normals4& targets, const Normals4& normals, bool side_a) {
   Normals4 sum = Normals4::Zero(4, targets.cols());
   const auto& face = side_a ? g.face_a : g.face_b;
-  for (std::size_t s = 0; s < face.size(); ++s) sum.col(face[s]) += normals.col(static_cast<Eigen::Index>(s));
+  for (std::size_t s = 0; s < face.size(); ++s) {
+    if (face[s] >= 0) sum.col(face[s]) += normals.col(static_cast<Eigen::Index>(s));
+  }
   ClosureError e;
   for (Eigen::Index f = 0; f < targets.cols(); ++f) {
     const double area = targets.col(f).head<3>().norm();

@@ -100,12 +100,33 @@ struct Components {
 // puts on them the tiny flux through the strip the chords leave between the sides. Returns the
 // number of bridges; throws InterfaceError if the groups still do not join.
 std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, const Eigen::Vector3d& centre,
-                               const std::string& name, SubFaces& subs) {
-  const auto na = static_cast<std::int32_t>(a.face.empty() ? 0 : a.face.back() + 1);
-  const auto nb = static_cast<std::int32_t>(b.face.empty() ? 0 : b.face.back() + 1);
+                               const std::string& name, const Normals4& target_a, const Normals4& target_b,
+                               SubFaces& subs) {
+  const auto na = static_cast<std::int32_t>(target_a.cols()), nb = static_cast<std::int32_t>(target_b.cols());
   Components groups(static_cast<std::size_t>(na + nb));
-  for (const auto& [key, s] : subs) groups.join(key.first, na + key.second);
+  for (const auto& [key, s] : subs) {
+    if (key.first >= 0 && key.second >= 0) groups.join(key.first, na + key.second);
+  }
   if (groups.count() <= 1) return 0;
+  // Only groups that nothing grounds (no one-sided sub-face) and whose two sides' totals differ
+  // need joining; matching sides at rest fall into one group per face pair, each consistent.
+  std::vector<char> grounded(static_cast<std::size_t>(na + nb), 0);
+  for (const auto& [key, s] : subs) {
+    if (key.second < 0) grounded[groups.find(key.first)] = 1;
+    if (key.first < 0) grounded[groups.find(na + key.second)] = 1;
+  }
+  std::vector<Eigen::Vector4d> imbalance(static_cast<std::size_t>(na + nb), Eigen::Vector4d::Zero());
+  std::vector<double> size(static_cast<std::size_t>(na + nb), 0.0);
+  for (std::int32_t f = 0; f < na; ++f) {
+    imbalance[groups.find(f)] += target_a.col(f);
+    size[groups.find(f)] += target_a.col(f).head<3>().norm();
+  }
+  for (std::int32_t f = 0; f < nb; ++f) imbalance[groups.find(na + f)] -= target_b.col(f);
+  bool inconsistent = false;
+  for (std::int32_t k = 0; k < na + nb; ++k) {
+    if (groups.find(k) == k && !grounded[k] && imbalance[k].head<3>().norm() > 1e-12 * size[k]) inconsistent = true;
+  }
+  if (!inconsistent) return 0;
   const std::vector<std::int32_t> group = [&] {
     std::vector<std::int32_t> g(static_cast<std::size_t>(na + nb));
     for (std::int32_t k = 0; k < na + nb; ++k) g[k] = groups.find(k);
@@ -123,7 +144,7 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
     s.moment += w * 0.5 * (c.end0 + c.end1);
     groups.join(fa, na + fb);
   }
-  if (const std::int32_t left = groups.count(); left > 1) {
+  if (const std::int32_t left = groups.count(); left > 1 && bridges == 0) {
     throw InterfaceError(fmt::format("sliding interface of '{}': its two sides fall into {} groups of faces that "
                                      "neither overlap nor touch each other",
                                      name, left));
@@ -176,12 +197,16 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   // One sub-face per pair of faces: the overlaps' shares of either triangle's own 4-D normal,
   // averaged over the two sides, their areas and centroids summed.
   SubFaces subs;
+  std::vector<double> covered_a(static_cast<std::size_t>(a.tris.size()), 0.0),
+      covered_b(static_cast<std::size_t>(b.tris.size()), 0.0);
   for (const TriangleOverlap& o : overlaps) {
     const double area_a = o.area_on_a.norm(), area_b = o.area_on_b.norm();
     Sub& s = subs[{a.face[o.tri_a], b.face[o.tri_b]}];
     s.normal += 0.5 * (area_a / a.half_area[o.tri_a] * a.own.col(o.tri_a) + area_b / b.half_area[o.tri_b] * b.own.col(o.tri_b));
     s.weight += 0.5 * (area_a + area_b);
     s.moment += 0.5 * (area_a * o.centroid_on_a + area_b * o.centroid_on_b);
+    covered_a[o.tri_a] += area_a;
+    covered_b[o.tri_b] += area_b;
   }
   std::vector<char> matched_a(faces_a_.size(), 0), matched_b(faces_b_.size(), 0);
   for (const auto& [key, s] : subs) {
@@ -191,8 +216,34 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   const std::string missing = unmatched("child's", name_, faces_a_, matched_a, g) +
                               unmatched("parent's", name_, faces_b_, matched_b, g);
   if (!missing.empty()) throw InterfaceError("sliding interface: faces without a partner" + missing);
+  // What one side covers and the other does not (a strip along the rim of a hole in both sides,
+  // e.g. where a hub crosses a turning cylinder's cap: the turning side's nodes move on chords,
+  // so its hole shrinks during the step) becomes one-sided sub-faces: walls of that side's cells.
+  const auto one_sided = [&](const SideTriangles& side, const std::vector<double>& covered, bool side_a) {
+    for (std::int32_t t = 0; t < side.tris.size(); ++t) {
+      const double left = side.half_area[t] - covered[t];
+      if (!(left > 1e-9 * side.half_area[t])) continue;
+      Sub& s = subs[side_a ? std::pair{side.face[t], -1} : std::pair{-1, side.face[t]}];
+      s.normal += left / side.half_area[t] * side.own.col(t);
+      s.weight += left;
+      s.moment += left * (side.tris.a.col(t) + side.tris.b.col(t) + side.tris.c.col(t)) / 3.0;
+    }
+  };
+  one_sided(a, covered_a, true);
+  one_sided(b, covered_b, false);
+
+  // Targets: each face's own 4-D normal out of the child region.
   InterfaceReport report;
-  report.bridges = bridge_components(a, b, centre, name_, subs);
+  Normals4 target_a(4, static_cast<Eigen::Index>(faces_a_.size())), target_b(4, static_cast<Eigen::Index>(faces_b_.size()));
+  for (std::size_t i = 0; i < faces_a_.size(); ++i) {
+    target_a.col(static_cast<Eigen::Index>(i)) << g.mean_area.col(faces_a_[i]), g.swept[faces_a_[i]];
+    report.area_a += g.mean_area.col(faces_a_[i]).norm();
+  }
+  for (std::size_t i = 0; i < faces_b_.size(); ++i) {
+    target_b.col(static_cast<Eigen::Index>(i)) << -g.mean_area.col(faces_b_[i]), -g.swept[faces_b_[i]];
+    report.area_b += g.mean_area.col(faces_b_[i]).norm();
+  }
+  report.bridges = bridge_components(a, b, centre, name_, target_a, target_b, subs);
 
   ClosureGraph graph;
   graph.faces_a = static_cast<std::int32_t>(faces_a_.size());
@@ -208,16 +259,6 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
     centres.col(k) = s.moment / s.weight;
     ++k;
   }
-  // Targets: each face's own 4-D normal out of the child region.
-  Normals4 target_a(4, graph.faces_a), target_b(4, graph.faces_b);
-  for (std::int32_t i = 0; i < graph.faces_a; ++i) {
-    target_a.col(i) << g.mean_area.col(faces_a_[i]), g.swept[faces_a_[i]];
-    report.area_a += g.mean_area.col(faces_a_[i]).norm();
-  }
-  for (std::int32_t i = 0; i < graph.faces_b; ++i) {
-    target_b.col(i) << -g.mean_area.col(faces_b_[i]), -g.swept[faces_b_[i]];
-    report.area_b += g.mean_area.col(faces_b_[i]).norm();
-  }
   report.before_a = closure_error(graph, target_a, normals, true);
   report.before_b = closure_error(graph, target_b, normals, false);
   close_sub_faces(graph, target_a, target_b, normals);
@@ -230,11 +271,16 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   out.mean_area.conservativeResize(3, m);
   out.centre.conservativeResize(3, m);
   for (Eigen::Index s = 0; s < normals.cols(); ++s) {
-    out.cell_a.push_back(t.owner[faces_a_[graph.face_a[s]]]);
-    out.cell_b.push_back(t.owner[faces_b_[graph.face_b[s]]]);
-    out.mean_area.col(m0 + s) = normals.col(s).head<3>();
-    out.swept.push_back(normals(3, s));
+    const std::int32_t fa = graph.face_a[s], fb = graph.face_b[s];
+    // A one-sided part of a parent face is a wall of the parent's cell: its normal out of that
+    // cell is the opposite of the sub-face's (which points out of the child region).
+    const double sign = fa < 0 ? -1.0 : 1.0;
+    out.cell_a.push_back(fa >= 0 ? t.owner[faces_a_[fa]] : t.owner[faces_b_[fb]]);
+    out.cell_b.push_back(fa >= 0 && fb >= 0 ? t.owner[faces_b_[fb]] : -1);
+    out.mean_area.col(m0 + s) = sign * normals.col(s).head<3>();
+    out.swept.push_back(sign * normals(3, s));
     out.centre.col(m0 + s) = centres.col(s);
+    if (fa < 0 || fb < 0) ++report.one_sided;
   }
   return report;
 }

@@ -97,3 +97,22 @@ TEST_CASE("bad closure input is refused", "[sliding][closure]") {
   CHECK_THROWS_WITH(sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals),
                     Catch::Contains("sub-face 2"));
 }
+
+TEST_CASE("one-sided sub-faces take up what the two sides' totals differ by", "[sliding][closure]") {
+  Problem p = random_problem(5, 12, 9, 20);
+  p.target_b.col(3) += Eigen::Vector4d(0.05, -0.02, 0.01, 0.003);  // the totals no longer agree
+  // Two one-sided parts, one on either side (face -1 on the other).
+  p.graph.face_a.push_back(4);
+  p.graph.face_b.push_back(-1);
+  p.graph.face_a.push_back(-1);
+  p.graph.face_b.push_back(7);
+  p.graph.weight.push_back(0.2);
+  p.graph.weight.push_back(0.1);
+  p.normals.conservativeResize(4, p.normals.cols() + 2);
+  p.normals.rightCols(2).setZero();
+  sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
+  CHECK(sliding::closure_error(p.graph, p.target_a, p.normals, true).area < 1e-12);
+  CHECK(sliding::closure_error(p.graph, p.target_b, p.normals, false).area < 1e-12);
+  CHECK(sliding::closure_error(p.graph, p.target_a, p.normals, true).swept < 1e-12);
+  CHECK(sliding::closure_error(p.graph, p.target_b, p.normals, false).swept < 1e-12);
+}

@@ -63,7 +63,9 @@ struct OperatorSettings {
 /// cell on one side (a) to a cell on the other (b), both cells of the operator's topology, and
 /// carries the flux between them. Its 4-D normal is given rather than derived from nodes: the
 /// mean area vector out of cell a and the volume swept along it over the step; its centre at
-/// t^{n+1/2} places the MUSCL reconstruction.
+/// t^{n+1/2} places the MUSCL reconstruction. A face with cell_b = -1 is one-sided: a slip wall
+/// of cell a moving as its 4-D normal says (the strip that one side of an interface covers and
+/// the other does not, e.g. where a hub crosses a turning cylinder's end cap).
 struct CouplingFaces {
   std::vector<std::int32_t> cell_a, cell_b;
   Eigen::Matrix3Xd mean_area;
@@ -134,6 +136,7 @@ class EulerOperator {
 
   SolverTopology topology_;
   std::int32_t own_faces_ = 0;        // faces of the mesh; coupling faces follow them
+  std::int32_t gap_tag_ = 0;          // the (slip-wall) condition of one-sided coupling faces
   bool has_interface_faces_ = false;  // some face's condition is BoundaryKind::interface
   bool coupled_ = false;              // coupling faces are set for this step
   std::vector<BoundaryCondition> conditions_;

@@ -11,6 +11,10 @@
 // sides sum to the same total, which closed interface surfaces (summing to zero) make so. One
 // node per component is held at zero and the rest is solved by a sparse Cholesky
 // factorisation (SuiteSparse CHOLMOD), once for the four components.
+// A one-sided sub-face (face -1 on the other side: a part of a face that the other side does
+// not cover) has one multiplier only; it grounds its component, which then needs neither the
+// consistency nor a held node: the one-sided sub-faces take up what the two sides' totals
+// differ by.
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +26,7 @@ using Normals4 = Eigen::Matrix<double, 4, Eigen::Dynamic>;  // rows: area x, y, 
 
 struct ClosureGraph {
   std::int32_t faces_a = 0, faces_b = 0;
-  std::vector<std::int32_t> face_a, face_b;  // per sub-face: its face on either side
+  std::vector<std::int32_t> face_a, face_b;  // per sub-face: its face on either side, -1 if one-sided
   std::vector<double> weight;                // per sub-face, > 0
 };
 

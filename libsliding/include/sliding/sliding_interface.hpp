@@ -28,6 +28,7 @@ class InterfaceError : public std::runtime_error {
 struct InterfaceReport {
   std::int32_t sub_faces = 0;
   std::int32_t bridges = 0;  // of them, sub-faces that join groups of faces that only touch
+  std::int32_t one_sided = 0;  // of them, walls of one side where the other does not cover it
   ClosureError before_a, before_b;  // of the geometric estimate
   ClosureError after_a, after_b;    // after the correction
   double area_a = 0.0, area_b = 0.0;  // total mean areas of the two sides

@@ -1,0 +1,36 @@
+#include "cfd/aircraft_tree.hpp"
+
+#include "gmsh_mesh_reader.hpp"
+
+namespace evtol::cfd {
+namespace {
+
+mgfv::Mesh read_scaled(const std::filesystem::path& file, double length_m) {
+  mgfv::Mesh mesh = app::read_gmsh_mesh(file);
+  mgfv::NodeCoords& x = mesh.nodes();
+  for (mgfv::Index n = 0; n < x.size(); ++n) x.set(n, x[n] / length_m);
+  return mesh;
+}
+
+}  // namespace
+
+sliding::DomainTree aircraft_tree(const std::filesystem::path& dir, const grid::GridLayout& layout) {
+  const double length = layout.length_scale_m;
+  const auto file = [&](int k) { return dir / (grid::domain_name(k) + ".msh"); };
+  sliding::DomainTree tree;
+  tree.add_root(grid::domain_name(grid::kOuter), read_scaled(file(grid::kOuter), length));
+  const auto child = [&](int k, sliding::DomainShape shape, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis) {
+    const std::string name = grid::domain_name(k);
+    tree.add_child(name, read_scaled(file(k), length), grid::parent_of(k), shape, centre / length, axis,
+                   "interface_parent", "interface_" + name);
+  };
+  child(grid::kMiddle, sliding::DomainShape::cylinder, layout.middle.centre, layout.middle.axis);
+  child(grid::kBody, sliding::DomainShape::sphere, layout.body.centre, Eigen::Vector3d::UnitY());
+  for (int k = 0; k < 8; ++k) {
+    const grid::CylinderShape& c = layout.props[static_cast<std::size_t>(k)];
+    child(grid::kFirstProp + k, sliding::DomainShape::cylinder, c.centre, c.axis);
+  }
+  return tree;
+}
+
+}  // namespace evtol::cfd

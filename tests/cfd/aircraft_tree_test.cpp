@@ -1,0 +1,77 @@
+// The aircraft's eleven domains as a sliding tree, on the tiny grid of `evtol mesh` (disk form,
+// built here), the rotors spinning 15 degrees per step: all ten interfaces close exactly, the
+// eight annular ones (a cap less the hub's section) included. There the turning side's nodes
+// move on chords, so its hole shrinks during the step and the two sides' totals differ: the
+// strip one side covers and the other does not must become one-sided wall sub-faces. (Still
+// air does not stay still here: the hubs are faceted prisms, and a turning prism stirs the air.)
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <numbers>
+
+#include "cfd/aircraft_tree.hpp"
+#include "cfd/domain_motion.hpp"
+#include "flight/aircraft_geometry.hpp"
+#include "grid/aircraft_grid.hpp"
+#include "grid/grid_presets.hpp"
+#include "mgfv/dual_time.hpp"
+#include "sliding/tree_flow.hpp"
+
+namespace {
+
+namespace grid = evtol::grid;
+namespace cfd = evtol::cfd;
+
+grid::GridLayout default_layout() {
+  const evtol::flight::AircraftGeometry geometry;
+  return grid::make_grid_layout(geometry, evtol::flight::mass_model(geometry, 400.0).centre_of_mass_m.y(), 2.8,
+                                grid::GridParams{});
+}
+
+sliding::TreeConditions still_air_conditions(const mgfv::Primitive& still) {
+  sliding::TreeConditions c(grid::kDomainCount);
+  c[grid::kOuter]["ground"] = {mgfv::BoundaryKind::ground, still};
+  c[grid::kOuter]["far_field"] = {mgfv::BoundaryKind::far_field, still};
+  for (const char* wall : {"fuselage", "arms", "hubs"}) c[grid::kBody][wall] = {mgfv::BoundaryKind::slip_wall, still};
+  for (int k = 0; k < 8; ++k) c[grid::kFirstProp + k]["hub"] = {mgfv::BoundaryKind::slip_wall, still};
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the aircraft's interfaces close while the rotors spin", "[cfd][tree]") {
+  const grid::GridLayout layout = default_layout();
+  const std::filesystem::path dir = std::filesystem::path(EVTOL_CFD_TEST_DIR) / "tiny_disk";
+  (void)grid::build_grid(layout, grid::preset_sizes(grid::Preset::tiny), grid::AeroMode::disk, dir);
+  const mgfv::IdealGas gas{};
+  const mgfv::Primitive still = mgfv::still_air(gas);
+  sliding::TreeFlow flow(cfd::aircraft_tree(dir, layout), still_air_conditions(still), {});
+  REQUIRE(flow.interfaces().size() == 10);
+
+  // 15 degrees per step, each rotor in its own sense (kPropellerTable's alternate senses).
+  cfd::AircraftPose pose = cfd::start_pose(layout);
+  const double turn = 15.0 * std::numbers::pi / 180.0;
+  mgfv::States q(5, flow.grid().topology.cells);
+  q.colwise() = gas.conserved(still);
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = 2;
+  inner.relative_drop = 0.0;
+  inner.absolute_floor = 0.0;
+  double worst_closure = 0.0;
+  int props_with_walls = 0;
+  for (int step = 0; step < 4; ++step) {
+    const sliding::RelativeMotions before = cfd::domain_motions(layout, pose);
+    for (int k = 0; k < 8; ++k) pose.rotor_angle_rad[static_cast<std::size_t>(k)] += (k % 2 == 0 ? 1.0 : -1.0) * turn;
+    flow.begin_step(before, cfd::domain_motions(layout, pose), 0.01, q);
+    (void)mgfv::solve_step(flow.op(), q, inner);
+    REQUIRE(q.allFinite());
+    props_with_walls = 0;
+    for (const auto& r : flow.reports()) {
+      props_with_walls += r.one_sided > 0 ? 1 : 0;
+      worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
+    }
+  }
+  INFO("worst closure " << worst_closure << "; interfaces with one-sided walls: " << props_with_walls);
+  CHECK(worst_closure <= 1e-12);
+  CHECK(props_with_walls == 8);  // the eight annular interfaces, not the middle's or the body's
+}
