@@ -1,0 +1,86 @@
+// The interfaces' share of a physical step on the reference layout: the aircraft's eleven
+// domains of an `evtol mesh` grid (ten interfaces, eight of them annular), the rotors turning
+// 10 degrees per step at the hover speed and the aircraft climbing, so every interface slides. Per step: the
+// interface work done once (intersection, closure solve, coupling faces) and the exchange at
+// every inner iteration (the coupling faces' share of each residual, estimated by their share
+// of the faces), against the whole step.
+// Usage: bench_aircraft_interfaces GRID_DIR [steps, default 3] [inner iterations, default 20]
+// (GRID_DIR: the `grid` folder that `evtol mesh` wrote for the default case).
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+#include "cfd/aircraft_tree.hpp"
+#include "cfd/domain_motion.hpp"
+#include "flight/aircraft_geometry.hpp"
+#include "mgfv/dual_time.hpp"
+#include "sliding/tree_flow.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_aircraft_interfaces GRID_DIR [steps] [inner iterations]\n");
+    return 2;
+  }
+  namespace grid = evtol::grid;
+  const int steps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const int inner_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : 20;
+  const evtol::flight::AircraftGeometry geometry;
+  const grid::GridLayout layout = grid::make_grid_layout(
+      geometry, evtol::flight::mass_model(geometry, 400.0).centre_of_mass_m.y(), 2.8, grid::GridParams{});
+  const mgfv::IdealGas gas{};
+  const mgfv::Primitive still = mgfv::still_air(gas);
+  sliding::TreeConditions bcs(grid::kDomainCount);
+  bcs[grid::kOuter]["ground"] = {mgfv::BoundaryKind::ground, still};
+  bcs[grid::kOuter]["far_field"] = {mgfv::BoundaryKind::far_field, still};
+  sliding::DomainTree tree = evtol::cfd::aircraft_tree(argv[1], layout);
+  for (int k = grid::kBody; k < grid::kDomainCount; ++k) {
+    for (const std::string& tag : tree.domain(k).mesh.tag_names()) {
+      if (!tag.starts_with("interface")) bcs[static_cast<std::size_t>(k)][tag] = {mgfv::BoundaryKind::slip_wall, still};
+    }
+  }
+  sliding::TreeFlow flow(std::move(tree), bcs, {});
+  const std::int32_t cells = flow.grid().topology.cells;
+  mgfv::States q(5, cells);
+  q.colwise() = gas.conserved(still);
+  mgfv::DualTimeSettings inner;
+  inner.max_iterations = inner_iterations;
+  inner.relative_drop = 0.0;
+  inner.absolute_floor = 0.0;
+  evtol::cfd::AircraftPose pose = evtol::cfd::start_pose(layout);
+  // The step of 10 degrees at the hover speed (190 rad/s; tip Mach 0.39), in solver time (L/U).
+  const double dt = (std::numbers::pi / 18.0) / 190.0 * 340.0 / layout.length_scale_m;
+  double motion = 0.0, geometry_s = 0.0, interfaces = 0.0, solve = 0.0, residual = 0.0;
+  std::int32_t own = 0, coupling = 0;
+  for (int s = 0; s < steps; ++s) {
+    const auto before = evtol::cfd::domain_motions(layout, pose);
+    pose.centre_of_mass_m.y() += 0.01;
+    for (int k = 0; k < 8; ++k) pose.rotor_angle_rad[static_cast<std::size_t>(k)] += (k % 2 ? -1.0 : 1.0) * std::numbers::pi / 18.0;
+    flow.begin_step(before, evtol::cfd::domain_motions(layout, pose), dt, q);
+    motion += flow.last_times().grid_motion;
+    geometry_s += flow.last_times().geometry;
+    interfaces += flow.last_times().interfaces;
+    auto t0 = std::chrono::steady_clock::now();
+    (void)mgfv::solve_step(flow.op(), q, inner);
+    solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    mgfv::States r;
+    t0 = std::chrono::steady_clock::now();
+    flow.op().residual(q, r);
+    residual += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    own = flow.op().own_faces();
+    coupling = flow.op().topology().faces() - own;
+  }
+  const double step = (motion + geometry_s + interfaces + solve) / steps;
+  const double exchange = residual / steps * coupling / (own + coupling) * (2 * inner_iterations + 1);
+  std::printf("aircraft grid %s: %d cells, %d own faces, %d coupling sub-faces; %d threads\n", argv[1], cells, own,
+              coupling, omp_get_max_threads());
+  std::printf("per step (%d inner iterations): %.4f s; grid motion %.2f %%, geometry %.2f %%, interfaces once %.2f %%, "
+              "inner iterations %.2f %%\n",
+              inner_iterations, step, 100.0 * motion / steps / step, 100.0 * geometry_s / steps / step,
+              100.0 * interfaces / steps / step, 100.0 * solve / steps / step);
+  std::printf("exchange (estimated) %.2f %%; interface work in all: %.2f %% of the step\n", 100.0 * exchange / step,
+              100.0 * (interfaces / steps + exchange) / step);
+  return 0;
+}
