@@ -151,7 +151,9 @@ StarIntersection intersect_star_surfaces(const StarTriangles& side_a, const Star
           const auto it = buckets.find(cell_key(i + di, j + dj, k + dk));
           if (it != buckets.end()) candidates.insert(candidates.end(), it->second.begin(), it->second.end());
         }
-    std::sort(candidates.begin(), candidates.end());  // a fixed order: results independent of hashing
+    // No sort needed: every triangle of side b sits in one bucket, the buckets are visited in a
+    // fixed order and filled in triangle order, so the candidates come in the same order on
+    // every run.
     const Chart chart(cone.axis);
     const Eigen::Vector3d a0 = side_a.a.col(ta) - centre, a1 = side_a.b.col(ta) - centre, a2 = side_a.c.col(ta) - centre;
     Polygon clip(3);
