@@ -6,6 +6,8 @@
 #include <cholmod.h>
 #include <fmt/format.h>
 
+#include "face_groups.hpp"
+
 namespace sliding {
 namespace {
 
@@ -54,17 +56,11 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     if (node_a(s) >= 0) rhs.col(node_a(s)) -= normals.col(s);
     if (node_b(s) >= 0) rhs.col(node_b(s)) += normals.col(s);
   }
-  // Connected components by union–find; the smallest node of each is held at zero.
-  std::vector<std::int32_t> root(static_cast<std::size_t>(n));
-  for (std::int32_t k = 0; k < n; ++k) root[k] = k;
-  const auto find = [&](std::int32_t k) {
-    while (root[k] != k) k = root[k] = root[root[k]];
-    return k;
-  };
+  // Connected components; the smallest node of each is held at zero unless it is grounded.
+  detail::FaceGroups groups(static_cast<std::size_t>(n));
+  const auto find = [&](std::int32_t k) { return groups.find(k); };
   for (std::int32_t s = 0; s < m; ++s) {
-    if (node_a(s) < 0 || node_b(s) < 0) continue;
-    const std::int32_t u = find(node_a(s)), v = find(node_b(s));
-    if (u != v) root[std::max(u, v)] = std::min(u, v);
+    if (node_a(s) >= 0 && node_b(s) >= 0) groups.join(node_a(s), node_b(s));
   }
   std::vector<char> grounded(static_cast<std::size_t>(n), 0);
   for (std::int32_t s = 0; s < m; ++s) {

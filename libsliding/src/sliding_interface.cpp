@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "mgfv/space_time.hpp"
+#include "face_groups.hpp"
 #include "sliding/star_intersection.hpp"
 
 namespace sliding {
@@ -68,27 +69,6 @@ struct Sub {
 };
 using SubFaces = std::map<std::pair<std::int32_t, std::int32_t>, Sub>;
 
-// Union–find over the faces of both sides (a first, then b).
-struct Components {
-  std::vector<std::int32_t> root;
-  explicit Components(std::size_t n) : root(n) {
-    for (std::size_t k = 0; k < n; ++k) root[k] = static_cast<std::int32_t>(k);
-  }
-  std::int32_t find(std::int32_t k) {
-    while (root[k] != k) k = root[k] = root[root[k]];
-    return k;
-  }
-  void join(std::int32_t u, std::int32_t v) {
-    u = find(u);
-    v = find(v);
-    if (u != v) root[std::max(u, v)] = std::min(u, v);
-  }
-  std::int32_t count() {
-    std::int32_t c = 0;
-    for (std::size_t k = 0; k < root.size(); ++k) c += find(static_cast<std::int32_t>(k)) == static_cast<std::int32_t>(k);
-    return c;
-  }
-};
 
 // The overlaps can fall into groups that only touch: a line of nodes of both sides in a plane
 // through the centre that the rotation keeps in that plane (a cylinder's lattice circle at its
@@ -103,7 +83,7 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
                                const std::string& name, const Normals4& target_a, const Normals4& target_b,
                                SubFaces& subs) {
   const auto na = static_cast<std::int32_t>(target_a.cols()), nb = static_cast<std::int32_t>(target_b.cols());
-  Components groups(static_cast<std::size_t>(na + nb));
+  detail::FaceGroups groups(static_cast<std::size_t>(na + nb));
   for (const auto& [key, s] : subs) {
     if (key.first >= 0 && key.second >= 0) groups.join(key.first, na + key.second);
   }

@@ -1,11 +1,11 @@
 #include "flight/aircraft_geometry.hpp"
+#include "flight/message_text.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,14 +21,6 @@ constexpr int kMaxResolution = 6;  // icosphere level 6 = 81920 triangles; the l
 constexpr double kMaxTwistDeg = 60.0;
 constexpr double kMinThicknessRatio = 0.01;
 constexpr double kMaxThicknessRatio = 0.4;
-
-template <typename... Parts>
-std::string text(const Parts&... parts) {
-  std::ostringstream out;
-  out.precision(6);
-  (out << ... << parts);
-  return out.str();
-}
 
 [[noreturn]] void fail(const std::string& parameters, const std::string& reason) {
   throw GeometryError("aircraft geometry: " + parameters + ": " + reason);

@@ -1,4 +1,5 @@
 #include "grid/aircraft_grid.hpp"
+#include "flight/message_text.hpp"
 
 #include <gmsh.h>
 
@@ -10,7 +11,6 @@
 #include <limits>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <unordered_map>
 
 #include "grid/blade_geometry.hpp"
@@ -25,13 +25,7 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-template <typename... Parts>
-std::string text(const Parts&... parts) {
-  std::ostringstream out;
-  out.precision(6);
-  (out << ... << parts);
-  return out.str();
-}
+using flight::text;
 
 // The gmsh API is one process-wide state: initialise it for the build and finalise after.
 struct GmshSession {

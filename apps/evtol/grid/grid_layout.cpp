@@ -1,21 +1,19 @@
 #include "grid/grid_layout.hpp"
+#include "flight/message_text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 namespace evtol::grid {
 namespace {
 
 using flight::GeometryError;
 
+// Parameter values in messages with four significant digits.
 template <typename... Parts>
 std::string text(const Parts&... parts) {
-  std::ostringstream out;
-  out.precision(4);
-  (out << ... << parts);
-  return out.str();
+  return flight::text<4>(parts...);
 }
 
 [[noreturn]] void fail(const std::string& parameters, const std::string& reason) {
