@@ -33,7 +33,7 @@ evtol_warnings(evtol_grid)
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
-  grid/grid_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
+  grid/grid_case_reader.cpp cfd_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -42,7 +42,8 @@ evtol_warnings(evtol_app_core)
 
 # The coupled CFD flight: the grid as a domain tree, the domains' motions for a pose of the
 # aircraft. No printing: the app and the tests share it.
-add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp)
+add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp cfd/held_loads.cpp cfd/ground_footprint.cpp
+  cfd/coupled_flight.cpp cfd/checkpoint.cpp)
 target_include_directories(evtol_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_cfd PUBLIC evtol_grid evtol_app_core evtol::sliding PRIVATE fmt::fmt)
 target_compile_features(evtol_cfd PUBLIC cxx_std_20)
@@ -53,6 +54,8 @@ add_executable(evtol_app
   figure.cpp
   tune_command.cpp
   fly_command.cpp
+  fly_cfd.cpp
+  case_layout.cpp
   flow_command.cpp
   flow_case.cpp
   flow_output.cpp
@@ -66,7 +69,7 @@ add_executable(evtol_app
 set_target_properties(evtol_app PROPERTIES OUTPUT_NAME evtol RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_compile_definitions(evtol_app PRIVATE EVTOL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(evtol_app PRIVATE
-  evtol_app_core evtol_grid evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
+  evtol_app_core evtol_grid evtol_cfd evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
   fmt::fmt spdlog::spdlog ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS evtol_app MODULES ${VTK_LIBRARIES})
 evtol_warnings(evtol_app)

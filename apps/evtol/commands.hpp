@@ -23,6 +23,11 @@ struct FlyOptions {
   std::filesystem::path out_dir;
   std::vector<std::string> overrides;
   std::string aero = "model";
+  // The CFD flights (--aero disk|blades):
+  std::string preset = "tiny";                              // the grid made for the run ...
+  std::optional<std::filesystem::path> grid_dir;            // ... or one of `evtol mesh`
+  std::optional<std::filesystem::path> restart;             // a checkpoint file or folder
+  std::optional<std::filesystem::path> checkpoint_dir;      // default: OUT.checkpoints
 };
 
 /// `evtol mesh`: the eleven-domain grid of a case at a resolution preset.

@@ -1,5 +1,7 @@
 #include "flight_case_reader.hpp"
 
+#include "cfd_case_reader.hpp"
+
 #include <fmt/format.h>
 
 #include "grid/grid_case_reader.hpp"
@@ -113,14 +115,18 @@ void finish_flight_case(const CaseFile& c, const flight::FlightCase& f) {
 
 flight::FlightCase read_flight_case(CaseFile& c) {
   flight::FlightCase f = read_flight_keys(c);
-  (void)read_grid_params(c);  // the [grid] table belongs to `evtol mesh`; checked here all the same
+  // The [grid] and [cfd] tables belong to `evtol mesh` and the CFD flights; checked here all the same.
+  const grid::GridParams g = read_grid_params(c);
+  (void)read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3);
   c.reject_unknown_keys();
   finish_flight_case(c, f);
   return f;
 }
 
 MeshCase read_mesh_case(CaseFile& c) {
-  MeshCase m{read_flight_keys(c), read_grid_params(c)};
+  flight::FlightCase f = read_flight_keys(c);
+  const grid::GridParams g = read_grid_params(c);
+  MeshCase m{f, g, read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3)};
   c.reject_unknown_keys();
   finish_flight_case(c, m.flight);
   return m;

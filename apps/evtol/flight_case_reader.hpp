@@ -2,6 +2,7 @@
 // Reads a flight case (examples/takeoff_yaw/*.toml) into flight::FlightCase, checking every key.
 #include "case_file.hpp"
 #include "flight/flight_case.hpp"
+#include "cfd_case_reader.hpp"
 #include "grid/grid_params.hpp"
 
 namespace evtol::app {
@@ -11,11 +12,12 @@ namespace evtol::app {
 /// The optional [grid] table is read and checked too (it is `evtol mesh`'s).
 flight::FlightCase read_flight_case(CaseFile& c);
 
-/// A case for `evtol mesh`: the aircraft and flight (for the geometry, the mass model and the
-/// start clearance) and the [grid] table.
+/// A case for `evtol mesh` and the CFD flights: the aircraft and flight (for the geometry, the
+/// mass model and the start clearance), the [grid] and the [cfd] tables.
 struct MeshCase {
   flight::FlightCase flight;
   grid::GridParams grid;
+  CfdRun cfd;  // the [cfd] table (the CFD flights')
 };
 [[nodiscard]] MeshCase read_mesh_case(CaseFile& c);
 

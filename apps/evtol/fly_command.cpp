@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
+#include "fly_outputs.hpp"
 #include "flight/flight_summary.hpp"
 #include "flight_case_reader.hpp"
 #include "json_writer.hpp"
@@ -101,7 +102,10 @@ void fly_one(FlownCase& f) {
                                             f.input.targets.yaw_start_distance_m, f.prepared.hover_omega_radps});
 }
 
-void write_history(const FlownCase& f, const std::filesystem::path& path) {
+}  // namespace
+
+void write_history(const std::vector<flight::FlightSample>& history, double start_clearance_m,
+                   const std::filesystem::path& path, const HistoryColumns& extra) {
   fmt::memory_buffer b;
   fmt::format_to(std::back_inserter(b),
                  "t_s,altitude_m,climb_rate_mps,roll_deg,pitch_deg,yaw_deg,roll_rate_radps,yaw_rate_radps,"
@@ -109,9 +113,10 @@ void write_history(const FlownCase& f, const std::filesystem::path& path) {
   for (int i = 1; i <= 8; ++i) fmt::format_to(std::back_inserter(b), ",omega{}_radps", i);
   fmt::format_to(std::back_inserter(b),
                  ",force_y_N,torque_y_Nm,rotor_torque_y_Nm,target_altitude_m,yawing,ground_clearance_m,x_m,z_m,"
-                 "unallocated_rudder_radps\n");
-  const double clearance0 = f.input.start_clearance_m;
-  for (const auto& r : f.history) {
+                 "unallocated_rudder_radps{}\n", extra.header);
+  const double clearance0 = start_clearance_m;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const flight::FlightSample& r = history[i];
     const rigid::EulerAngles a = rigid::euler_angles(r.state.orientation);
     const Eigen::Vector3d& w = r.state.angular_velocity;
     fmt::format_to(std::back_inserter(b), "{:.4f},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.6g},{:.9g},{:.6g},{:.6g},{:.6g}",
@@ -119,15 +124,19 @@ void write_history(const FlownCase& f, const std::filesystem::path& path) {
                    w.x(), w.y(), w.z(), r.handling.throttle, r.handling.aileron, r.handling.rudder,
                    r.handling.elevator);
     for (double om : r.omega_radps) fmt::format_to(std::back_inserter(b), ",{:.9g}", om);
-    fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.6g},{},{:.9g},{:.6g},{:.6g},{:.6g}\n",
+    fmt::format_to(std::back_inserter(b), ",{:.9g},{:.9g},{:.9g},{:.6g},{},{:.9g},{:.6g},{:.6g},{:.6g}",
                    r.aero_force_world_N.y(), r.aero_torque_body_Nm.y(), r.rotor_torque_y_Nm, r.target_altitude_m,
                    r.yawing ? 1 : 0, clearance0 + r.state.position.y(), r.state.position.x(), r.state.position.z(),
                    r.unallocated.rudder);
+    if (extra.row) extra.row(b, i);
+    fmt::format_to(std::back_inserter(b), "\n");
   }
   std::ofstream out(path, std::ios::binary);
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
+
+namespace {
 
 template <class T>
 void optional_value(JsonWriter& j, const char* key, const std::optional<T>& v) {
@@ -136,12 +145,12 @@ void optional_value(JsonWriter& j, const char* key, const std::optional<T>& v) {
   else j.null();
 }
 
-void write_summary(const FlownCase& f, const std::string& aero, const std::filesystem::path& path) {
-  const auto& s = f.summary;
-  const auto& m = f.prepared.mass;
-  JsonWriter j;
-  j.begin_object();
-  j.key("case").value(f.name).key("aero").value(aero);
+}  // namespace
+
+void write_flight_summary(JsonWriter& j, const std::string& name, const std::string& aero, const flight::FlightSummary& s,
+                          const flight::PreparedFlight& prepared, double wall_time_s) {
+  const auto& m = prepared.mass;
+  j.key("case").value(name).key("aero").value(aero);
   j.key("target_altitude_m").value(s.target_altitude_m);
   j.key("max_altitude_m").value(s.max_altitude_m);
   j.key("altitude_overshoot_m").value(s.altitude_overshoot_m);
@@ -160,35 +169,46 @@ void write_summary(const FlownCase& f, const std::string& aero, const std::files
   j.key("max_unallocated_rudder_radps").value(s.max_unallocated_rudder_radps);
   j.key("hover_omega_radps").value(s.hover_omega_radps);
   j.key("steps").value(static_cast<long long>(s.steps));
-  j.key("wall_time_s").value(f.wall_time_s);
+  j.key("wall_time_s").value(wall_time_s);
   j.key("mass_kg").value(m.model.mass());
   j.key("inertia_kgm2").begin_array();
   for (int r = 0; r < 3; ++r) j.array({m.model.inertia()(r, 0), m.model.inertia()(r, 1), m.model.inertia()(r, 2)});
   j.end_array();
   j.key("centre_of_mass_m").array({m.centre_of_mass_m.x(), m.centre_of_mass_m.y(), m.centre_of_mass_m.z()});
   j.key("rotor_inertia_kgm2").value(m.rotor_inertia_kgm2);
-  const auto& g = f.prepared.settings.controller.gains;
+  const auto& g = prepared.settings.controller.gains;
   j.key("gains").begin_object();
   j.key("throttle").array({g.throttle.kp, g.throttle.kd}).key("aileron").array({g.aileron.kp, g.aileron.kd});
   j.key("rudder").array({g.rudder.kp, g.rudder.kd}).key("elevator").array({g.elevator.kp, g.elevator.kd});
   j.end_object();
+}
+
+namespace {
+
+void write_summary(const FlownCase& f, const std::string& aero, const std::filesystem::path& path) {
+  JsonWriter j;
+  j.begin_object();
+  write_flight_summary(j, f.name, aero, f.summary, f.prepared, f.wall_time_s);
   j.end_object();
   std::ofstream out(path);
   out << j.str();
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
-Series series(const FlownCase& f, const std::string& label, double (*pick)(const flight::FlightSample&)) {
-  Series s{label, {}, {}, false};
+Series series(const NamedHistory& f, double (*pick)(const flight::FlightSample&)) {
+  Series s{f.name, {}, {}, false};
   // Every 10th sample is plenty for a figure (0.02 s at the default interval).
-  for (std::size_t i = 0; i < f.history.size(); i += 10) {
-    s.x.push_back(f.history[i].t_s);
-    s.y.push_back(pick(f.history[i]));
+  const std::size_t every = f.rows->size() > 2000 ? 10 : 1;
+  for (std::size_t i = 0; i < f.rows->size(); i += every) {
+    s.x.push_back((*f.rows)[i].t_s);
+    s.y.push_back(pick((*f.rows)[i]));
   }
   return s;
 }
 
-void write_figures(const std::vector<FlownCase>& cases, const OutputDir& out) {
+}  // namespace
+
+void write_figures(const std::vector<NamedHistory>& cases, const OutputDir& out) {
   struct Quantity {
     const char* title;
     const char* axis;
@@ -201,7 +221,7 @@ void write_figures(const std::vector<FlownCase>& cases, const OutputDir& out) {
     fig.height_px = h;
     for (const Quantity& q : qs) {
       Panel p{q.title, "time [s]", q.axis, {}};
-      for (const FlownCase& f : cases) p.series.push_back(series(f, f.name, q.pick));
+      for (const NamedHistory& f : cases) p.series.push_back(series(f, q.pick));
       fig.panels.push_back(std::move(p));
     }
     write_png(fig, out.file(std::filesystem::path("figures") / file));
@@ -220,6 +240,8 @@ void write_figures(const std::vector<FlownCase>& cases, const OutputDir& out) {
            [](const flight::FlightSample& r) { return r.aero_torque_body_Nm.y(); }}},
          2, 1400, 600, "force_torque.png");
 }
+
+namespace {
 
 std::string opt(const std::optional<double>& v, const char* format) {
   return v ? fmt::format(fmt::runtime(format), *v) : std::string("-");
@@ -248,10 +270,7 @@ void print_summary(const FlownCase& f) {
 }  // namespace
 
 int run_fly(const FlyOptions& options) {
-  if (options.aero != "model") {
-    return report_unavailable("fly --aero " + options.aero,
-                              "couple the flight to the flow solver (actuator disks or resolved blades)");
-  }
+  if (options.aero != "model") return run_fly_cfd(options);
   std::vector<FlownCase> cases;
   if (options.case_paths.empty()) {
     cases.push_back(load_case(std::nullopt, options.overrides));
@@ -272,10 +291,12 @@ int run_fly(const FlyOptions& options) {
   for (FlownCase& f : cases) {
     fly_one(f);
     const std::filesystem::path folder = cases.size() == 1 ? std::filesystem::path() : std::filesystem::path(f.name);
-    write_history(f, out.file(folder / "history.csv"));
+    write_history(f.history, f.input.start_clearance_m, out.file(folder / "history.csv"));
     write_summary(f, options.aero, out.file(folder / "summary.json"));
   }
-  write_figures(cases, out);
+  std::vector<NamedHistory> named;
+  for (const FlownCase& f : cases) named.push_back({f.name, &f.history});
+  write_figures(named, out);
   out.commit();
   for (const FlownCase& f : cases) print_summary(f);
   fmt::print("\nwrote {} (history.csv, summary.json, figures/)\n", out.final_path().string());

@@ -64,6 +64,14 @@ int main(int argc, char** argv) {
   fly_cmd->add_option("--aero", fly.aero, "aerodynamic model: model (propeller law), disk, blades")
       ->check(CLI::IsMember({"model", "disk", "blades"}))
       ->default_val("model");
+  fly_cmd->add_option("--preset", fly.preset, "CFD: the grid made for the run (tiny, coarse, paper)")
+      ->check(CLI::IsMember({"tiny", "coarse", "paper"}))
+      ->default_val("tiny");
+  fly_cmd->add_option("--grid", fly.grid_dir, "CFD: fly on this grid of `evtol mesh` (its output folder) instead")
+      ->check(CLI::ExistingDirectory);
+  fly_cmd->add_option("--restart", fly.restart, "CFD: continue from a checkpoint (a file, or a folder: its latest)")
+      ->check(CLI::ExistingPath);
+  fly_cmd->add_option("--checkpoints", fly.checkpoint_dir, "CFD: where checkpoints go (default: OUT.checkpoints)");
   CLI::App* tune_cmd = add_command(app, "tune", "tune the PD gains on the linear SISO models (Eqs. 9-14)", tune,
                                    "out/tune");
   CLI::App* mesh_cmd = app.add_subcommand("mesh", "generate the eleven-domain grid of the aircraft");

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "case_file.hpp"
+#include "case_layout.hpp"
 #include "commands.hpp"
 #include "embedded_cases.hpp"
 #include "flight_case_reader.hpp"
@@ -131,17 +132,6 @@ void write_placement(JsonWriter& j, const grid::GridLayout& g) {
   j.end_object();
 }
 
-grid::GridLayout place(const MeshCase& m, const std::string& source) {
-  try {
-    const flight::AircraftMassModel mass = flight::mass_model(m.flight.geometry, m.flight.mass_kg);
-    const double a_max = m.flight.g * (m.flight.max_speed_ratio * m.flight.max_speed_ratio - 1.0);
-    return grid::make_grid_layout(m.flight.geometry, mass.centre_of_mass_m.y(), m.flight.start_clearance_m, m.grid,
-                                  grid::ClimbLimits{m.flight.targets.max_climb_speed_mps, a_max});
-  } catch (const flight::GeometryError& e) {
-    throw CaseError(fmt::format("{}: the grid does not fit: {}", source, e.what()));
-  }
-}
-
 }  // namespace
 
 int run_mesh(const MeshOptions& options) {
@@ -154,7 +144,7 @@ int run_mesh(const MeshOptions& options) {
   const auto mode = grid::parse_aero_mode(options.aero);
   if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
   if (!mode) throw CaseError(fmt::format("--aero {}: expected blades or disk", options.aero));
-  const grid::GridLayout layout = place(m, c.source());
+  const grid::GridLayout layout = case_layout(m, c.source());
   const grid::Placement& p = layout.placement;
   spdlog::info("case: {}; preset {}, aero {}", c.source(), options.preset, options.aero);
   spdlog::info("placement: middle axis at {:.3f} m, body centre {:.3f} m from it at {:.2f} deg from the lowest point; "

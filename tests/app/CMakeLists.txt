@@ -37,8 +37,33 @@ evtol_cli_test("unknown override" CODE 2 OUT ${_work}/bad6 REGEX "--set tune\\.y
                ARGS tune --set tune.yaw.step=1 --out ${_work}/bad6)
 evtol_cli_test("missing case file" CODE 2 REGEX "CASE" ARGS tune ${_cases}/no_such_case.toml)
 evtol_cli_test("flow without a case says it needs one" CODE 3 REGEX "not available in this build" ARGS flow)
-evtol_cli_test("fly --aero disk is not available yet" CODE 3 REGEX "not available in this build"
-               ARGS fly --aero disk --out ${_work}/fly-disk)
+# The CFD flight on the tiny disk grid, a few flow steps (the spin-up and the first of the
+# flight), with a checkpoint; then the same run restarted from it must write the same history.
+set(_cfd_short --set flight.end_time_s=0.02 --set cfd.courant=0.5 --set cfd.spinup_s=0.004
+               --set cfd.checkpoint_every=5 --set cfd.output_every=5)
+evtol_cli_test("fly --aero disk flies on the tiny grid" CODE 0 OUT ${_work}/fly-disk
+               FILES history.csv flow_steps.csv summary.json flow.pvd flow/step_000005.vtu grid/outer.msh figures/altitude_yaw.png
+               REGEX "flow steps"
+               ARGS fly --aero disk ${_cfd_short} --checkpoints ${_work}/fly-disk-checkpoints --out ${_work}/fly-disk)
+evtol_cli_test("fly --aero disk restarts from its checkpoint" CODE 0 OUT ${_work}/fly-disk-restart
+               FILES history.csv summary.json REGEX "restarted from .*step_00000010"
+               ARGS fly --aero disk ${_cfd_short} --restart ${_work}/fly-disk-checkpoints
+                    --checkpoints ${_work}/fly-disk-restart-checkpoints --out ${_work}/fly-disk-restart)
+add_test(NAME "cli: fly --aero disk restart has the same history"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${_work}/fly-disk/history.csv ${_work}/fly-disk-restart/history.csv)
+set_tests_properties("cli: fly --aero disk flies on the tiny grid" PROPERTIES FIXTURES_SETUP fly_disk)
+set_tests_properties("cli: fly --aero disk restarts from its checkpoint" PROPERTIES FIXTURES_REQUIRED fly_disk
+                     FIXTURES_SETUP fly_disk_restart)
+set_tests_properties("cli: fly --aero disk restart has the same history" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED "fly_disk;fly_disk_restart")
+evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT ${_work}/fly-disk-other
+               REGEX "another case, grid or setting"
+               ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=29 --restart ${_work}/fly-disk-checkpoints
+                    --out ${_work}/fly-disk-other)
+set_tests_properties("cli: fly --aero disk refuses a checkpoint of another run" PROPERTIES FIXTURES_REQUIRED fly_disk)
+evtol_cli_test("fly --aero disk refuses sub-iterations below zero" CODE 2 OUT ${_work}/fly-disk-bad
+               REGEX "cfd\\.sub_iterations"
+               ARGS fly --aero disk --set cfd.sub_iterations=0 --out ${_work}/fly-disk-bad)
 evtol_cli_test("tune writes the Fig. 6 comparison" CODE 0 OUT ${_work}/tune6 FILES fig6_model_vs_flight.png
                ARGS tune --out ${_work}/tune6)
 evtol_cli_test("fly writes history, summary and figures" CODE 0 OUT ${_work}/fly

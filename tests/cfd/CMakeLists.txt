@@ -2,3 +2,6 @@
 # aircraft's domain tree on the tiny grid, built in the test (unit, a few seconds).
 evtol_catch_test(cfd_tests SOURCES domain_motion_test.cpp aircraft_tree_test.cpp LIBS evtol_cfd LABELS unit)
 target_compile_definitions(cfd_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes")
+evtol_catch_test(cfd_coupled_tests SOURCES coupled_flight_test.cpp LIBS evtol_cfd LABELS unit)
+target_compile_definitions(cfd_coupled_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes"
+  EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")

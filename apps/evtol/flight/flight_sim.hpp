@@ -46,6 +46,57 @@ struct FlightSample {
   bool yawing = false;
 };
 
+/// Rotor speeds over one control interval, from `start` towards `command` with time constant
+/// `lag` (exact solution of the first-order lag; lag 0: the command from the interval's start on).
+struct RotorSpeeds {
+  control::PropellerSpeeds start{}, command{};
+  double lag_s = 0.0;
+
+  [[nodiscard]] control::PropellerSpeeds at(double tau) const;
+  [[nodiscard]] control::PropellerSpeeds rate_at(double tau) const;
+  /// The angle each rotor turns through (its speed's integral) from the interval's start to tau.
+  [[nodiscard]] control::PropellerSpeeds turn(double tau) const;
+};
+
+/// The flight loop one control interval at a time, for the model-mode loop below and for the
+/// coupled CFD flight, which changes the aerodynamic model between intervals (loads held from
+/// its last flow step). Each interval: sample() runs the controller at the interval's start
+/// and records the row; advance() steps the rigid body over the interval under `aero`.
+class FlightStepper {
+ public:
+  /// Throws std::invalid_argument for a nonpositive interval or a negative lag.
+  FlightStepper(const Airframe& airframe, const FlightSettings& settings, TargetSchedule& schedule,
+                const rigid::State& initial = {});
+
+  /// The controller's update at time(): sets the rotors' command for the interval and returns
+  /// the interval's row (loads from `aero` at its start).
+  const FlightSample& sample(const AerodynamicModel& aero);
+  /// Steps over the interval whose row sample() just made. Throws std::runtime_error if the
+  /// state stops being finite, std::logic_error without a sample() before.
+  void advance(const AerodynamicModel& aero);
+
+  [[nodiscard]] double time() const { return static_cast<double>(intervals_) * settings_.interval_s; }
+  [[nodiscard]] long intervals() const { return intervals_; }
+  [[nodiscard]] const rigid::State& state() const { return state_; }
+  /// The rotors over the current interval (valid after sample()).
+  [[nodiscard]] const RotorSpeeds& rotors() const { return rotors_; }
+  [[nodiscard]] const FlightSettings& settings() const { return settings_; }
+  /// After copying a stepper together with its schedule (to repeat an interval from a committed
+  /// state), points the copy at the copied schedule.
+  void rebind(TargetSchedule& schedule) { schedule_ = &schedule; }
+
+ private:
+  const Airframe* airframe_;
+  FlightSettings settings_;
+  TargetSchedule* schedule_;
+  control::Controller controller_;
+  rigid::State state_;
+  RotorSpeeds rotors_;
+  FlightSample row_;
+  long intervals_ = 0;
+  bool sampled_ = false;
+};
+
 /// Called now and then with the simulated time; return false to stop early.
 using FlightProgress = std::function<bool(double t_s)>;
 

@@ -1,0 +1,19 @@
+#pragma once
+// Reads the case's optional [cfd] table (examples/takeoff_yaw/alt12.toml documents each key)
+// into the coupled flight's settings and the run's own (output and checkpoints); every key has
+// a default and is checked for its type and range.
+#include "case_file.hpp"
+#include "cfd/cfd_settings.hpp"
+
+namespace evtol::app {
+
+struct CfdRun {
+  cfd::CfdSettings settings;
+  int output_every = 0;      // flow steps between the saved flow fields (flow/); 0: the last only
+  int checkpoint_every = 0;  // flow steps between checkpoints; 0: none
+};
+
+/// The length unit is the grid's (grid.length_scale_m), the density the case's air density.
+[[nodiscard]] CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_kgpm3);
+
+}  // namespace evtol::app

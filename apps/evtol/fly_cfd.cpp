@@ -1,0 +1,350 @@
+// evtol fly --aero disk|blades: the paper's virtual flight test with the flow solved around the
+// aircraft (apps/evtol/cfd/coupled_flight.hpp). Writes what model mode writes (history.csv with
+// the CFD columns added, summary.json, figures/) and flow_steps.csv (one row per flow step),
+// flow/ (the flow field as a ParaView series), grid/ (when the grid is made for the run);
+// checkpoints go to their own folder, which outlives a failed run.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "case_file.hpp"
+#include "case_layout.hpp"
+#include "cfd/aircraft_tree.hpp"
+#include "cfd/checkpoint.hpp"
+#include "cfd/coupled_flight.hpp"
+#include "commands.hpp"
+#include "embedded_cases.hpp"
+#include "flight_case_reader.hpp"
+#include "flow_output.hpp"
+#include "fly_outputs.hpp"
+#include "grid/aircraft_grid.hpp"
+#include "grid/grid_presets.hpp"
+#include "mgfv/flow_error.hpp"
+
+namespace evtol::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// What must match between a run and a checkpoint it restarts from: the grid, the mode, the
+// time line and every setting that changes the numbers.
+std::uint64_t fingerprint(const cfd::CoupledFlight& f, const flight::FlightCase& c, const flight::PreparedFlight& p) {
+  const cfd::CfdSettings& s = f.settings();
+  const auto& g = p.settings.controller.gains;
+  const std::string text = fmt::format(
+      "{}|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}",
+      grid::to_string(f.mode()), f.cells(), f.total_steps(), f.flow_dt_s(), f.spinup_steps(), s.sub_iterations,
+      s.relaxation, s.inner.cfl, s.inner.relative_drop, s.inner.absolute_floor, s.inner.max_iterations,
+      s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),
+      c.mass_kg, static_cast<int>(s.flow.limiter), c.target_altitude_m, g.throttle.kp, g.throttle.kd, g.aileron.kp,
+      g.aileron.kd, g.rudder.kp, g.rudder.kd, g.elevator.kp, g.elevator.kd);
+  return cfd::fnv1a(text);
+}
+
+std::filesystem::path grid_folder(const std::filesystem::path& given) {
+  return std::filesystem::exists(given / "grid" / "outer.msh") ? given / "grid" : given;
+}
+
+std::vector<flight::FlightSample> samples(const std::vector<cfd::CoupledRow>& rows, bool released_only) {
+  std::vector<flight::FlightSample> s;
+  for (const cfd::CoupledRow& r : rows) {
+    if (!released_only || r.released) s.push_back(r.sample);
+  }
+  return s;
+}
+
+void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wall, const std::filesystem::path& path) {
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b),
+                 "step,t_end_s,released,inner_iterations,first_residual,final_residual,inner_stop,sub_iterations,"
+                 "load_change,wall_force_x_N,wall_force_y_N,wall_force_z_N,wall_torque_x_Nm,wall_torque_y_Nm,"
+                 "wall_torque_z_Nm,ground_footprint_m,max_ground_wind_mps,wall_time_s\n");
+  const auto& recs = f.records();
+  for (std::size_t n = 0; n < recs.size(); ++n) {
+    const cfd::FlowStepRecord& r = recs[n];
+    const double t = (static_cast<double>(n + 1) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
+    fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{:.6e},{:.6e},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
+                   n + 1, t, static_cast<long>(n) >= f.spinup_steps() ? 1 : 0, r.inner_iterations, r.first_residual,
+                   r.final_residual, mgfv::to_string(static_cast<mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
+                   r.load_change, r.loads.force_world_N.x(), r.loads.force_world_N.y(), r.loads.force_world_N.z(),
+                   r.loads.torque_body_Nm.x(), r.loads.torque_body_Nm.y(), r.loads.torque_body_Nm.z(), r.footprint_m,
+                   r.max_ground_wind_mps, n < wall.size() ? wall[n] : 0.0);
+  }
+  std::ofstream out(path, std::ios::binary);
+  out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+// The steady footprint: the median once the aircraft has reached its target (the paper's
+// "steady at 12 m"), none before.
+std::optional<double> steady_footprint(const std::vector<cfd::CoupledRow>& rows, const flight::FlightSummary& s) {
+  if (!s.time_to_target_s) return std::nullopt;
+  std::vector<double> v;
+  for (const cfd::CoupledRow& r : rows) {
+    if (r.released && r.sample.t_s >= *s.time_to_target_s) v.push_back(r.footprint_m);
+  }
+  if (v.empty()) return std::nullopt;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+struct RunRecord {
+  std::string status = "completed", message;
+  double wall_time_s = 0.0;
+  long restarted_from = 0;
+  std::optional<std::filesystem::path> last_checkpoint;
+  int flow_files = 0;
+  std::filesystem::path grid_dir;
+};
+
+void write_cfd_summary(const std::string& name, const std::string& aero, const cfd::CoupledFlight& f,
+                       const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
+                       const std::filesystem::path& path) {
+  JsonWriter j;
+  j.begin_object();
+  write_flight_summary(j, name, aero, s, p, run.wall_time_s);
+  j.key("status").value(run.status);
+  if (!run.message.empty()) j.key("message").value(run.message);
+  j.key("cells").value(static_cast<long long>(f.cells()));
+  j.key("flow_dt_s").value(f.flow_dt_s());
+  j.key("control_intervals_per_flow_step").value(f.intervals_per_block());
+  j.key("flow_steps_per_control_interval").value(f.steps_per_block());
+  j.key("spinup_steps").value(static_cast<long long>(f.spinup_steps()));
+  j.key("spinup_s").value(static_cast<double>(f.spinup_steps()) * f.flow_dt_s());
+  j.key("flow_steps").value(static_cast<long long>(f.steps_done()));
+  j.key("flow_steps_planned").value(static_cast<long long>(f.total_steps()));
+  j.key("restarted_from_step").value(static_cast<long long>(run.restarted_from));
+  const double simulated = static_cast<double>(f.steps_done()) * f.flow_dt_s();
+  j.key("simulated_s").value(simulated);
+  j.key("wall_time_s_per_simulated_s").value(simulated > 0.0 ? run.wall_time_s / simulated : 0.0);
+  long long iterations = 0;
+  int max_iterations = 0, capped = 0;
+  double worst_drop = 0.0;
+  double fp_max = 0.0;
+  for (const cfd::FlowStepRecord& r : f.records()) {
+    iterations += r.inner_iterations;
+    max_iterations = std::max(max_iterations, r.inner_iterations);
+    capped += r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap) ? 1 : 0;
+    if (r.first_residual > 0.0) worst_drop = std::max(worst_drop, r.final_residual / r.first_residual);
+    fp_max = std::max(fp_max, r.footprint_m);
+  }
+  const auto steps = static_cast<double>(std::max<std::size_t>(1, f.records().size()));
+  j.key("inner").begin_object();
+  j.key("mean_iterations").value(static_cast<double>(iterations) / steps);
+  j.key("max_iterations").value(max_iterations);
+  j.key("steps_at_iteration_cap").value(capped);
+  j.key("worst_residual_drop").value(worst_drop);
+  j.end_object();
+  j.key("ground_footprint_speed_mps").value(f.settings().footprint_speed_mps);
+  j.key("ground_footprint_max_m").value(fp_max);
+  const std::optional<double> steady = steady_footprint(f.history(), s);
+  j.key("ground_footprint_steady_m");
+  if (steady) j.value(*steady);
+  else j.null();
+  j.key("flow_files").value(run.flow_files);
+  j.key("grid").value(run.grid_dir.string());
+  j.key("last_checkpoint");
+  if (run.last_checkpoint) j.value(run.last_checkpoint->string());
+  else j.null();
+  j.end_object();
+  std::ofstream out(path);
+  out << j.str();
+  if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+// The flow field of the current pose in SI, all domains in one grid with a `domain` array.
+class FlowSeries {
+ public:
+  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(meshes(f), true) {}
+  void write(const OutputDir& out, const cfd::CoupledFlight& f) {
+    const cfd::FlowUnits& u = f.settings().units;
+    const Eigen::Matrix3Xd x = f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * u.length_m;
+    const double t = (static_cast<double>(f.steps_done()) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
+    series_.write(out, static_cast<int>(f.steps_done()), t, x, cfd::to_si(f.flow_state(), u), f.settings().flow.gas);
+  }
+  void finish(const OutputDir& out) const { series_.write_index(out); }
+  [[nodiscard]] int files() const { return series_.files(); }
+  [[nodiscard]] int last_step() const { return series_.last_step(); }
+
+ private:
+  static std::vector<const mgfv::Mesh*> meshes(const cfd::CoupledFlight& f) {
+    std::vector<const mgfv::Mesh*> m;
+    for (int k = 0; k < f.flow().tree().size(); ++k) m.push_back(&f.flow().tree().domain(k).mesh);
+    return m;
+  }
+  flow::VtkSeries series_;
+};
+
+}  // namespace
+
+int run_fly_cfd(const FlyOptions& options) {
+  const auto start = Clock::now();
+  if (options.case_paths.size() > 1) {
+    throw CaseError(fmt::format("--aero {} flies one case at a time ({} given)", options.aero, options.case_paths.size()));
+  }
+  const auto mode = grid::parse_aero_mode(options.aero);
+  const auto preset = grid::parse_preset(options.preset);
+  if (!mode) throw CaseError(fmt::format("--aero {}: expected model, disk or blades", options.aero));
+  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
+  CaseFile c = options.case_paths.empty()
+                   ? CaseFile::from_string(default_flight_case, "embedded default case alt12.toml")
+                   : CaseFile::from_file(options.case_paths.front());
+  c.apply_overrides(options.overrides);
+  const MeshCase m = read_mesh_case(c);
+  const std::string name = options.case_paths.empty() ? "alt12" : options.case_paths.front().stem().string();
+  flight::PreparedFlight prepared = [&] {
+    try {
+      return flight::prepare(m.flight);
+    } catch (const control::TuningError& e) {
+      throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
+    }
+  }();
+  const grid::GridLayout layout = case_layout(m, c.source());
+
+  OutputDir out(options.out_dir);
+  RunRecord run;
+  std::filesystem::path grid_dir;
+  if (options.grid_dir) {
+    grid_dir = grid_folder(*options.grid_dir);
+    run.grid_dir = grid_dir;
+    spdlog::info("grid: {}", grid_dir.string());
+  } else {
+    grid_dir = out.file("grid/outer.msh").parent_path();
+    run.grid_dir = out.final_path() / "grid";
+    spdlog::info("making the {} grid ({} preset) ...", options.aero, options.preset);
+    grid::GridBuildOptions build;
+    build.progress = [](const std::string& line) { spdlog::debug("{}", line); };
+    (void)grid::build_grid(layout, grid::preset_sizes(*preset), *mode, grid_dir, build);
+  }
+  cfd::CoupledFlight f = [&] {
+    try {
+      return cfd::CoupledFlight(m.flight, prepared, layout, cfd::aircraft_tree(grid_dir, layout), *mode,
+                                m.cfd.settings);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(fmt::format("{}: {}", c.source(), e.what()));
+    }
+  }();
+  spdlog::info("{}: {} cells; flow step {:.4g} s ({} control interval(s) per step, {} step(s) per interval); "
+               "spin-up {} steps ({:.3f} s), {} flow steps in all",
+               name, f.cells(), f.flow_dt_s(), f.intervals_per_block(), f.steps_per_block(), f.spinup_steps(),
+               static_cast<double>(f.spinup_steps()) * f.flow_dt_s(), f.total_steps());
+
+  const std::uint64_t print = fingerprint(f, m.flight, prepared);
+  const std::filesystem::path checkpoints =
+      options.checkpoint_dir ? *options.checkpoint_dir
+                             : std::filesystem::path(out.final_path().string() + ".checkpoints");
+  if (options.restart) {
+    std::filesystem::path file = *options.restart;
+    if (std::filesystem::is_directory(file)) {
+      const auto latest = cfd::latest_checkpoint(file);
+      if (!latest) throw CaseError(fmt::format("--restart {}: the folder holds no checkpoint", file.string()));
+      file = *latest;
+    }
+    cfd::Checkpoint cp;
+    try {
+      cp = cfd::read_checkpoint(file);
+    } catch (const cfd::CheckpointError& e) {
+      throw CaseError(fmt::format("--restart: {}", e.what()));
+    }
+    if (cp.fingerprint != print) {
+      throw CaseError(fmt::format("--restart {}: the checkpoint was written by another case, grid or setting "
+                                  "(the run's fingerprint differs)", file.string()));
+    }
+    if (static_cast<long>(cp.records.size()) > f.total_steps()) {
+      throw CaseError(fmt::format("--restart {}: {} steps, more than the run's {}", file.string(), cp.records.size(),
+                                  f.total_steps()));
+    }
+    for (const cfd::FlowStepRecord& r : cp.records) f.replay(r);
+    f.set_flow_state(cp.q);
+    run.restarted_from = f.steps_done();
+    run.last_checkpoint = file;
+    spdlog::info("restarted from {} after {} flow steps (t = {:.4f} s)", file.string(), f.steps_done(), f.time_s());
+  }
+
+  FlowSeries series(f);
+  std::vector<double> wall(static_cast<std::size_t>(f.steps_done()), 0.0);
+  const int every = m.cfd.output_every;
+  auto last_print = Clock::now();
+  bool printed = false;
+  try {
+    while (f.steps_done() < f.total_steps()) {
+      const auto t0 = Clock::now();
+      const cfd::FlowStepRecord& r = f.step();
+      wall.push_back(seconds_since(t0));
+      const long n = f.steps_done();
+      if (every > 0 && n % every == 0) series.write(out, f);
+      if (m.cfd.checkpoint_every > 0 && n % m.cfd.checkpoint_every == 0) {
+        const std::filesystem::path file = checkpoints / cfd::checkpoint_name(n);
+        cfd::write_checkpoint(file, cfd::Checkpoint{print, f.records(), f.flow_state()});
+        run.last_checkpoint = file;
+      }
+      if (seconds_since(last_print) > 2.0 || n == f.total_steps()) {
+        const double elapsed = seconds_since(start);
+        const double per_step = elapsed / static_cast<double>(n - run.restarted_from);
+        fmt::print(stderr, "\r  {}: step {}/{} t = {:7.3f} s, {} inner its (res {:.1e} -> {:.1e}), footprint {:5.2f} m, "
+                           "{:.0f} s elapsed, {:.0f} s to go   ",
+                   name, n, f.total_steps(), f.time_s(), r.inner_iterations, r.first_residual, r.final_residual,
+                   r.footprint_m, elapsed, per_step * static_cast<double>(f.total_steps() - n));
+        last_print = Clock::now();
+        printed = true;
+      }
+    }
+  } catch (const mgfv::FlowError& e) {
+    run.status = "diverged";
+    run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,
+                              f.time_s(), e.what(),
+                              run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const cfd::CheckpointError*>(&e) != nullptr) throw;
+    run.status = "failed";
+    run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,
+                              f.time_s(), e.what(),
+                              run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
+  }
+  if (printed) fmt::print(stderr, "\n");
+  if (run.status == "completed" && series.last_step() != static_cast<int>(f.steps_done())) series.write(out, f);
+  series.finish(out);
+  run.flow_files = series.files();
+  run.wall_time_s = seconds_since(start);
+
+  const std::vector<flight::FlightSample> all = samples(f.history(), false), flown = samples(f.history(), true);
+  const flight::FlightSummary summary =
+      flown.empty() ? flight::FlightSummary{}
+                    : flight::summarize(flown, {m.flight.targets.max_climb_speed_mps, m.flight.targets.yaw_rate_radps,
+                                                m.flight.targets.yaw_start_distance_m, prepared.hover_omega_radps});
+  const auto& rows = f.history();
+  write_history(all, m.flight.start_clearance_m, out.file("history.csv"),
+                HistoryColumns{",released,ground_footprint_m,max_ground_wind_mps",
+                               [&](fmt::memory_buffer& b, std::size_t i) {
+                                 fmt::format_to(std::back_inserter(b), ",{},{:.6g},{:.6g}", rows[i].released ? 1 : 0,
+                                                rows[i].footprint_m, rows[i].max_ground_wind_mps);
+                               }});
+  write_flow_steps(f, wall, out.file("flow_steps.csv"));
+  write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
+  write_figures({NamedHistory{name, &all}}, out);
+  out.commit();
+  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time ({:.0f} s per simulated second)\n", name,
+             options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s,
+             run.wall_time_s / std::max(1e-9, static_cast<double>(f.steps_done()) * f.flow_dt_s()));
+  fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
+             [&] {
+               double x = 0.0;
+               for (const auto& r : f.records()) x = std::max(x, r.footprint_m);
+               return x;
+             }());
+  fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),
+             options.grid_dir ? "" : ", grid/");
+  if (run.status != "completed") {
+    fmt::print(stderr, "error: the flow {}: {}\n", run.status, run.message);
+    return failure;
+  }
+  return ok;
+}
+
+}  // namespace evtol::app
