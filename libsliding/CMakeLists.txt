@@ -8,4 +8,5 @@ evtol_library(sliding
     src/interface_closure.cpp
     src/sliding_interface.cpp
     src/tree_flow.cpp
-  PUBLIC_LIBS evtol::mgfv Eigen3::Eigen fmt::fmt SuiteSparse::cholmod)
+  PUBLIC_LIBS evtol::mgfv Eigen3::Eigen fmt::fmt SuiteSparse::cholmod
+  PRIVATE_LIBS OpenMP::OpenMP_CXX)  # the interfaces of a step couple in parallel

@@ -17,6 +17,11 @@ class Cholmod {
   Cholmod() {
     cholmod_start(&common_);
     common_.print = 0;
+    // Simplicial LDL': the interface graphs are surface meshes whose supernodes are small, where
+    // CHOLMOD's supernodal factorisation spends more on assembly and BLAS calls than it saves
+    // (on the aircraft grids the simplicial one takes 0.2 to 0.7 of its time). It also keeps
+    // the result independent of the BLAS that happens to be installed and of its threads.
+    common_.supernodal = CHOLMOD_SIMPLICIAL;
   }
   ~Cholmod() { cholmod_finish(&common_); }
   Cholmod(const Cholmod&) = delete;

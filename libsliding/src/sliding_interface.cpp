@@ -1,7 +1,6 @@
 #include "sliding/sliding_interface.hpp"
 
 #include <algorithm>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -60,15 +59,64 @@ SideTriangles side_triangles(const mgfv::SolverTopology& t, const std::vector<st
   return s;
 }
 
-// The sub-faces by (face of side a, face of side b): 4-D normal estimate, weight (area) and the
-// area-weighted sum of centroids.
+// A sub-face by (face of side a, face of side b; -1 for none): 4-D normal estimate, weight
+// (area) and the area-weighted sum of centroids.
 struct Sub {
+  std::int32_t fa = 0, fb = 0;
   Eigen::Vector4d normal = Eigen::Vector4d::Zero();
   double weight = 0.0;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
 };
-using SubFaces = std::map<std::pair<std::int32_t, std::int32_t>, Sub>;
+bool key_less(const Sub& x, const Sub& y) { return x.fa != y.fa ? x.fa < y.fa : x.fb < y.fb; }
 
+// The sub-faces in the order of their pairs (fa, fb), one per pair; those of side b alone
+// (fa = -1) first, then per face of side a its own alone (fb = -1) and its pairs.
+using SubFaces = std::vector<Sub>;
+
+// Gathers contributions that come by nondecreasing face of side a (as the overlaps do, side
+// a's triangles being listed face by face) into sub-faces in pair order: each pair's
+// contributions are summed from zero in the order they came, as a map by pair summed them, so
+// the sums are the same to the last bit, without a tree node per pair.
+class Gatherer {
+ public:
+  explicit Gatherer(SubFaces& out) : out_(out) {}
+  Gatherer(const Gatherer&) = delete;
+  Gatherer& operator=(const Gatherer&) = delete;
+  ~Gatherer() { flush(); }
+
+  void add(std::int32_t fa, std::int32_t fb, const Eigen::Vector4d& normal, double weight,
+           const Eigen::Vector3d& moment) {
+    if (!run_.empty() && fa != run_.front().fa) flush();
+    run_.push_back({fa, fb, normal, weight, moment});
+  }
+
+  // Ends the run of one face of side a: a stable insertion sort by face of side b (the runs
+  // are short), then the sums per pair.
+  void flush() {
+    for (std::size_t i = 1; i < run_.size(); ++i) {
+      for (std::size_t j = i; j > 0 && run_[j].fb < run_[j - 1].fb; --j) std::swap(run_[j], run_[j - 1]);
+    }
+    for (std::size_t i = 0; i < run_.size(); ++i) {
+      if (i == 0 || run_[i].fb != run_[i - 1].fb) out_.push_back(Sub{run_[i].fa, run_[i].fb});
+      Sub& s = out_.back();
+      s.normal += run_[i].normal;
+      s.weight += run_[i].weight;
+      s.moment += run_[i].moment;
+    }
+    run_.clear();
+  }
+
+ private:
+  SubFaces& out_;
+  std::vector<Sub> run_;  // the contributions of the current face of side a
+};
+
+// The union of sub-face lists whose pairs differ, in pair order.
+SubFaces merged(const SubFaces& x, const SubFaces& y) {
+  SubFaces out(x.size() + y.size());
+  std::merge(x.begin(), x.end(), y.begin(), y.end(), out.begin(), key_less);
+  return out;
+}
 
 // The overlaps can fall into groups that only touch: a line of nodes of both sides in a plane
 // through the centre that the rotation keeps in that plane (a cylinder's lattice circle at its
@@ -84,16 +132,16 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
                                SubFaces& subs) {
   const auto na = static_cast<std::int32_t>(target_a.cols()), nb = static_cast<std::int32_t>(target_b.cols());
   detail::FaceGroups groups(static_cast<std::size_t>(na + nb));
-  for (const auto& [key, s] : subs) {
-    if (key.first >= 0 && key.second >= 0) groups.join(key.first, na + key.second);
+  for (const Sub& s : subs) {
+    if (s.fa >= 0 && s.fb >= 0) groups.join(s.fa, na + s.fb);
   }
   if (groups.count() <= 1) return 0;
   // Only groups that nothing grounds (no one-sided sub-face) and whose two sides' totals differ
   // need joining; matching sides at rest fall into one group per face pair, each consistent.
   std::vector<char> grounded(static_cast<std::size_t>(na + nb), 0);
-  for (const auto& [key, s] : subs) {
-    if (key.second < 0) grounded[groups.find(key.first)] = 1;
-    if (key.first < 0) grounded[groups.find(na + key.second)] = 1;
+  for (const Sub& s : subs) {
+    if (s.fb < 0) grounded[groups.find(s.fa)] = 1;
+    if (s.fa < 0) grounded[groups.find(na + s.fb)] = 1;
   }
   std::vector<Eigen::Vector4d> imbalance(static_cast<std::size_t>(na + nb), Eigen::Vector4d::Zero());
   std::vector<double> size(static_cast<std::size_t>(na + nb), 0.0);
@@ -112,18 +160,21 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
     for (std::int32_t k = 0; k < na + nb; ++k) g[k] = groups.find(k);
     return g;
   }();
-  std::int32_t bridges = 0;
-  for (const TriangleContact& c : intersect_star_surfaces(a.tris, b.tris, centre, true).contacts) {
-    const std::int32_t fa = a.face[c.tri_a], fb = b.face[c.tri_b];
-    if (group[fa] == group[na + fb]) continue;
-    const double length = (c.end1 - c.end0).norm();
-    Sub& s = subs[{fa, fb}];
-    if (s.weight == 0.0) ++bridges;
-    const double w = 0.1 * length * std::sqrt(a.half_area[c.tri_a]);
-    s.weight += w;
-    s.moment += w * 0.5 * (c.end0 + c.end1);
-    groups.join(fa, na + fb);
+  // The bridges' pairs join faces of different groups, so no sub-face has them yet.
+  SubFaces bridging;
+  {
+    Gatherer gather(bridging);
+    for (const TriangleContact& c : intersect_star_surfaces(a.tris, b.tris, centre, true).contacts) {
+      const std::int32_t fa = a.face[c.tri_a], fb = b.face[c.tri_b];
+      if (group[fa] == group[na + fb]) continue;
+      const double length = (c.end1 - c.end0).norm();
+      const double w = 0.1 * length * std::sqrt(a.half_area[c.tri_a]);
+      gather.add(fa, fb, Eigen::Vector4d::Zero(), w, w * 0.5 * (c.end0 + c.end1));
+      groups.join(fa, na + fb);
+    }
   }
+  const auto bridges = static_cast<std::int32_t>(bridging.size());
+  subs = merged(subs, bridging);
   if (const std::int32_t left = groups.count(); left > 1 && bridges == 0) {
     throw InterfaceError(fmt::format("sliding interface of '{}': its two sides fall into {} groups of faces that "
                                      "neither overlap nor touch each other",
@@ -172,26 +223,28 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
                                          const Eigen::Vector3d& centre, mgfv::CouplingFaces& out) const {
   const SideTriangles a = side_triangles(t, faces_a_, x0, x1, false);
   const SideTriangles b = side_triangles(t, faces_b_, x0, x1, true);
-  const std::vector<TriangleOverlap> overlaps = intersect_star_surfaces(a.tris, b.tris, centre).overlaps;
 
   // One sub-face per pair of faces: the overlaps' shares of either triangle's own 4-D normal,
   // averaged over the two sides, their areas and centroids summed.
-  SubFaces subs;
+  SubFaces pairs;
   std::vector<double> covered_a(static_cast<std::size_t>(a.tris.size()), 0.0),
       covered_b(static_cast<std::size_t>(b.tris.size()), 0.0);
-  for (const TriangleOverlap& o : overlaps) {
-    const double area_a = o.area_on_a.norm(), area_b = o.area_on_b.norm();
-    Sub& s = subs[{a.face[o.tri_a], b.face[o.tri_b]}];
-    s.normal += 0.5 * (area_a / a.half_area[o.tri_a] * a.own.col(o.tri_a) + area_b / b.half_area[o.tri_b] * b.own.col(o.tri_b));
-    s.weight += 0.5 * (area_a + area_b);
-    s.moment += 0.5 * (area_a * o.centroid_on_a + area_b * o.centroid_on_b);
-    covered_a[o.tri_a] += area_a;
-    covered_b[o.tri_b] += area_b;
+  {
+    Gatherer gather(pairs);
+    for_each_overlap(a.tris, b.tris, centre, [&](const TriangleOverlap& o) {
+      const double area_a = o.area_on_a.norm(), area_b = o.area_on_b.norm();
+      gather.add(a.face[o.tri_a], b.face[o.tri_b],
+                 0.5 * (area_a / a.half_area[o.tri_a] * a.own.col(o.tri_a) +
+                        area_b / b.half_area[o.tri_b] * b.own.col(o.tri_b)),
+                 0.5 * (area_a + area_b), 0.5 * (area_a * o.centroid_on_a + area_b * o.centroid_on_b));
+      covered_a[o.tri_a] += area_a;
+      covered_b[o.tri_b] += area_b;
+    });
   }
   std::vector<char> matched_a(faces_a_.size(), 0), matched_b(faces_b_.size(), 0);
-  for (const auto& [key, s] : subs) {
-    matched_a[key.first] = 1;
-    matched_b[key.second] = 1;
+  for (const Sub& s : pairs) {
+    matched_a[s.fa] = 1;
+    matched_b[s.fb] = 1;
   }
   const std::string missing = unmatched("child's", name_, faces_a_, matched_a, g) +
                               unmatched("parent's", name_, faces_b_, matched_b, g);
@@ -200,17 +253,19 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   // e.g. where a hub crosses a turning cylinder's cap: the turning side's nodes move on chords,
   // so its hole shrinks during the step) becomes one-sided sub-faces: walls of that side's cells.
   const auto one_sided = [&](const SideTriangles& side, const std::vector<double>& covered, bool side_a) {
+    SubFaces alone;
+    Gatherer gather(alone);
     for (std::int32_t t = 0; t < side.tris.size(); ++t) {
       const double left = side.half_area[t] - covered[t];
       if (!(left > 1e-9 * side.half_area[t])) continue;
-      Sub& s = subs[side_a ? std::pair{side.face[t], -1} : std::pair{-1, side.face[t]}];
-      s.normal += left / side.half_area[t] * side.own.col(t);
-      s.weight += left;
-      s.moment += left * (side.tris.a.col(t) + side.tris.b.col(t) + side.tris.c.col(t)) / 3.0;
+      // Side b's triangles come by face of side b, so (-1, face) comes in pair order too.
+      gather.add(side_a ? side.face[t] : -1, side_a ? -1 : side.face[t], left / side.half_area[t] * side.own.col(t),
+                 left, left * (side.tris.a.col(t) + side.tris.b.col(t) + side.tris.c.col(t)) / 3.0);
     }
+    gather.flush();
+    return alone;
   };
-  one_sided(a, covered_a, true);
-  one_sided(b, covered_b, false);
+  SubFaces subs = merged(one_sided(b, covered_b, false), merged(pairs, one_sided(a, covered_a, true)));
 
   // Targets: each face's own 4-D normal out of the child region.
   InterfaceReport report;
@@ -231,9 +286,9 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   Normals4 normals(4, static_cast<Eigen::Index>(subs.size()));
   Eigen::Matrix3Xd centres(3, static_cast<Eigen::Index>(subs.size()));
   Eigen::Index k = 0;
-  for (const auto& [key, s] : subs) {
-    graph.face_a.push_back(key.first);
-    graph.face_b.push_back(key.second);
+  for (const Sub& s : subs) {
+    graph.face_a.push_back(s.fa);
+    graph.face_b.push_back(s.fb);
     graph.weight.push_back(s.weight);
     normals.col(k) = s.normal;
     centres.col(k) = s.moment / s.weight;

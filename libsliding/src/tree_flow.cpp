@@ -1,6 +1,7 @@
 #include "sliding/tree_flow.hpp"
 
 #include <chrono>
+#include <exception>
 
 #include <fmt/format.h>
 
@@ -48,6 +49,28 @@ std::vector<mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree
   return out;
 }
 
+// The interfaces' coupling faces one after the other, in one allocation.
+mgfv::CouplingFaces joined(const std::vector<mgfv::CouplingFaces>& parts) {
+  Eigen::Index total = 0;
+  for (const mgfv::CouplingFaces& p : parts) total += p.size();
+  mgfv::CouplingFaces all;
+  all.cell_a.reserve(static_cast<std::size_t>(total));
+  all.cell_b.reserve(static_cast<std::size_t>(total));
+  all.swept.reserve(static_cast<std::size_t>(total));
+  all.mean_area.resize(3, total);
+  all.centre.resize(3, total);
+  Eigen::Index at = 0;
+  for (const mgfv::CouplingFaces& p : parts) {
+    all.cell_a.insert(all.cell_a.end(), p.cell_a.begin(), p.cell_a.end());
+    all.cell_b.insert(all.cell_b.end(), p.cell_b.begin(), p.cell_b.end());
+    all.swept.insert(all.swept.end(), p.swept.begin(), p.swept.end());
+    all.mean_area.middleCols(at, p.size()) = p.mean_area;
+    all.centre.middleCols(at, p.size()) = p.centre;
+    at += p.size();
+  }
+  return all;
+}
+
 }  // namespace
 
 TreeFlow::TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings)
@@ -71,14 +94,31 @@ void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMoti
   op_.begin_step(x0, x1, dt, q_old);
   times_.geometry = seconds_since(start);
   start = std::chrono::steady_clock::now();
-  mgfv::CouplingFaces coupling;
-  reports_.clear();
-  for (const SlidingInterface& i : interfaces_) {
-    const int k = i.child();
-    const Eigen::Vector3d& c = tree_.domain(k).centre;
-    const Eigen::Vector3d centre = 0.5 * (p0[static_cast<std::size_t>(k)].apply(c) + p1[static_cast<std::size_t>(k)].apply(c));
-    reports_.push_back(i.couple(op_.topology(), op_.geometry(), x0, x1, centre, coupling));
+  // The interfaces are independent: each couples into its own faces, on as many threads as
+  // there are, and they are joined in interface order afterwards, so the result does not depend
+  // on the thread count. The first interface (in that order) that fails is reported, as a loop
+  // in order would report it.
+  const auto n = static_cast<std::int32_t>(interfaces_.size());
+  std::vector<mgfv::CouplingFaces> faces(interfaces_.size());
+  std::vector<InterfaceReport> reports(interfaces_.size());
+  std::vector<std::exception_ptr> failed(interfaces_.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int32_t i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(interfaces_[i].child());
+    const Eigen::Vector3d& c = tree_.domain(static_cast<int>(k)).centre;
+    const Eigen::Vector3d centre = 0.5 * (p0[k].apply(c) + p1[k].apply(c));
+    try {
+      reports[i] = interfaces_[i].couple(op_.topology(), op_.geometry(), x0, x1, centre, faces[i]);
+    } catch (...) {
+      failed[i] = std::current_exception();
+    }
   }
+  reports_.clear();
+  for (std::size_t i = 0; i < failed.size(); ++i) {
+    if (failed[i]) std::rethrow_exception(failed[i]);
+    reports_.push_back(reports[i]);
+  }
+  const mgfv::CouplingFaces coupling = joined(faces);
   op_.set_coupling_faces(coupling);
   times_.interfaces = seconds_since(start);
 }

@@ -69,6 +69,26 @@ TEST_CASE("a turned cylinder against a finer one: caps and sides tile each other
   CHECK(worst_tiling(a, b, overlaps) < 1e-12);
 }
 
+TEST_CASE("the overlaps one at a time are those of the list, in its order, to the last bit", "[sliding][intersection]") {
+  const Eigen::Vector3d centre(0.3, -1.0, 2.0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.0, 1.0, 0.2).normalized()).toRotationMatrix();
+  const auto a = triangles_of(rigid::cylinder(0.8, 0.3, 24), turn, centre);
+  const auto b = triangles_of(rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
+  const auto listed = sliding::intersect_star_surfaces(a, b, centre).overlaps;
+  std::vector<sliding::TriangleOverlap> visited;
+  sliding::for_each_overlap(a, b, centre, [&](const sliding::TriangleOverlap& o) { visited.push_back(o); });
+  REQUIRE(visited.size() == listed.size());
+  REQUIRE(!listed.empty());
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    CHECK(visited[k].tri_a == listed[k].tri_a);
+    CHECK(visited[k].tri_b == listed[k].tri_b);
+    CHECK(visited[k].area_on_a == listed[k].area_on_a);
+    CHECK(visited[k].centroid_on_b == listed[k].centroid_on_b);
+  }
+  // By side a's triangle, as the interface's gathering of sub-faces relies on.
+  for (std::size_t k = 1; k < listed.size(); ++k) CHECK(listed[k - 1].tri_a <= listed[k].tri_a);
+}
+
 TEST_CASE("a surface that faces the centre is refused, naming the triangle", "[sliding][intersection]") {
   const auto a = triangles_of(rigid::icosphere(1.0, 1), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
   auto b = a;

@@ -4,6 +4,8 @@
 // their fluxes), so that with the inner loop driven to round-off they stay constant.
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -29,6 +31,34 @@ mgfv::States uniform(const mgfv::IdealGas& gas, const mgfv::Primitive& w, Eigen:
 }
 
 }  // namespace
+
+TEST_CASE("the interfaces couple to the same coupling faces, bit for bit, on one thread and on two",
+          "[sliding][validation]") {
+  const mgfv::Primitive still{1.0, Eigen::Vector3d::Zero(), 1.0 / mgfv::IdealGas{}.gamma};
+  const auto coupled = [&](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, still), {});
+    const mgfv::States q = uniform(mgfv::IdealGas{}, still, flow.grid().topology.cells);
+    const double dt = 0.05;
+    std::vector<double> faces;
+    for (int step = 0; step < 3; ++step) {
+      flow.begin_step(nested::motions(step * dt, Eigen::Vector3d(0.05, 0.02, -0.03), 0.4, 2.0 * degree / dt),
+                      nested::motions((step + 1) * dt, Eigen::Vector3d(0.05, 0.02, -0.03), 0.4, 2.0 * degree / dt), dt, q);
+      const auto& g = flow.op().geometry();
+      for (std::int32_t f = flow.op().own_faces(); f < flow.op().topology().faces(); ++f) {
+        faces.insert(faces.end(), {static_cast<double>(flow.op().topology().owner[f]),
+                                   static_cast<double>(flow.op().topology().neighbour[f]), g.mean_area(0, f),
+                                   g.mean_area(1, f), g.mean_area(2, f), g.swept[f], g.face_centre(0, f)});
+      }
+    }
+    omp_set_num_threads(before);
+    return faces;
+  };
+  const std::vector<double> one = coupled(1), two = coupled(2);
+  REQUIRE(!one.empty());
+  CHECK(one == two);  // exact comparison on purpose: the result must not depend on the threads
+}
 
 TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "[sliding][validation]") {
   const mgfv::IdealGas gas{};

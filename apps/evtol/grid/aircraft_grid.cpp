@@ -2,6 +2,7 @@
 #include "flight/message_text.hpp"
 
 #include <gmsh.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,12 +29,18 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 using flight::text;
 
 // The gmsh API is one process-wide state: initialise it for the build and finalise after.
+// Starting, gmsh sets the process's OpenMP thread count to its own (General.NumThreads): the
+// caller's is restored after, or a flow solved after making its grid would run on one thread.
 struct GmshSession {
-  explicit GmshSession(bool messages) {
+  explicit GmshSession(bool messages) : threads(omp_get_max_threads()) {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", messages ? 1 : 0);
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+    omp_set_num_threads(threads);
+  }
+  int threads;
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
 };

@@ -42,7 +42,8 @@ class SlidingInterface {
   /// Appends this step's sub-faces to `out`. The geometry is the operator's of this step
   /// (before coupling faces are set); x_old, x_new the composite node positions; the centre is
   /// the child's at t^{n+1/2}. Throws InterfaceError listing (up to 10) faces of either side
-  /// that overlap nothing on the other.
+  /// that overlap nothing on the other. Touches nothing but `out`, so different interfaces
+  /// may couple at once (TreeFlow couples them in parallel).
   InterfaceReport couple(const mgfv::SolverTopology& topology, const mgfv::StepGeometry& geometry,
                          const Eigen::Matrix3Xd& x_old, const Eigen::Matrix3Xd& x_new, const Eigen::Vector3d& centre,
                          mgfv::CouplingFaces& out) const;

@@ -9,6 +9,7 @@
 // back onto the plane of either triangle. Summed over a triangle's overlaps, the polygons on
 // its plane tile it exactly, so their area vectors add up to its own to round-off.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,9 +44,17 @@ struct StarIntersection {
 };
 
 /// The overlaps, and with `with_contacts` the contacts too (a contact is taken within 1e-9 of
-/// the triangle's size, so that edges which coincide in exact arithmetic are found). Throws std::invalid_argument naming the side and triangle for a triangle that does not face
-/// away from the centre (the surface is not star-shaped about it, or wrongly oriented).
+/// the triangle's size, so that edges which coincide in exact arithmetic are found), in the
+/// order of side a's triangles. Throws std::invalid_argument naming the side and triangle for a
+/// triangle that does not face away from the centre (the surface is not star-shaped about it,
+/// or wrongly oriented).
 [[nodiscard]] StarIntersection intersect_star_surfaces(const StarTriangles& side_a, const StarTriangles& side_b,
                                                        const Eigen::Vector3d& centre, bool with_contacts = false);
+
+/// The same overlaps handed to `visit` one at a time, in the same order (by side a's triangle),
+/// without storing them: for a caller that reduces them at once (an interface's sub-faces), so
+/// that no step holds the vector of all overlaps. Throws as intersect_star_surfaces.
+void for_each_overlap(const StarTriangles& side_a, const StarTriangles& side_b, const Eigen::Vector3d& centre,
+                      const std::function<void(const TriangleOverlap&)>& visit);
 
 }  // namespace sliding

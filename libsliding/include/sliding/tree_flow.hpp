@@ -26,7 +26,9 @@ class TreeFlow {
   TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings);
 
   /// Moves the grids from the motions at t^n to those at t^{n+1} (check_motions on both),
-  /// prepares the operator and couples every interface.
+  /// prepares the operator and couples every interface: the interfaces in parallel on the
+  /// OpenMP threads, their coupling faces joined in interface order, so that the result is the
+  /// same bit for bit on any thread count.
   void begin_step(const RelativeMotions& old_motions, const RelativeMotions& new_motions, double dt,
                   const mgfv::States& q_old);
 
