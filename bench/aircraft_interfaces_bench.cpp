@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   namespace grid = evtol::grid;
   const int steps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   const int inner_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : 20;
+  sliding::InterfaceSettings interface_settings;
+  if (argc > 4) interface_settings.sliver_fraction = std::atof(argv[4]);
   const evtol::flight::AircraftGeometry geometry;
   const grid::GridLayout layout = grid::make_grid_layout(
       geometry, evtol::flight::mass_model(geometry, 400.0).centre_of_mass_m.y(), 2.8, grid::GridParams{});
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
       if (!tag.starts_with("interface")) bcs[static_cast<std::size_t>(k)][tag] = {mgfv::BoundaryKind::slip_wall, still};
     }
   }
-  sliding::TreeFlow flow(std::move(tree), bcs, {});
+  sliding::TreeFlow flow(std::move(tree), bcs, {}, interface_settings);
   const std::int32_t cells = flow.grid().topology.cells;
   mgfv::States q(5, cells);
   q.colwise() = gas.conserved(still);

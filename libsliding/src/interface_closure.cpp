@@ -51,16 +51,27 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
   }
   if (m == 0) return;
   // Node k < na is face a = k, node na + b is face b. Right-hand side: the residual sums.
-  Normals4 rhs(4, n);
-  rhs.leftCols(na) = target_a;
-  rhs.rightCols(nb) = -target_b;
   // Node of a sub-face's side-a face, side-b face (-1 for none).
   const auto node_a = [&](std::int32_t s) { return g.face_a[s]; };
   const auto node_b = [&](std::int32_t s) { return g.face_b[s] < 0 ? -1 : na + g.face_b[s]; };
-  for (std::int32_t s = 0; s < m; ++s) {
-    if (node_a(s) >= 0) rhs.col(node_a(s)) -= normals.col(s);
-    if (node_b(s) >= 0) rhs.col(node_b(s)) += normals.col(s);
-  }
+  const auto residual_sums = [&] {
+    Normals4 rhs(4, n);
+    rhs.leftCols(na) = target_a;
+    rhs.rightCols(nb) = -target_b;
+    for (std::int32_t s = 0; s < m; ++s) {
+      if (node_a(s) >= 0) rhs.col(node_a(s)) -= normals.col(s);
+      if (node_b(s) >= 0) rhs.col(node_b(s)) += normals.col(s);
+    }
+    return rhs;
+  };
+  const auto apply = [&](const Eigen::Matrix<double, 4, Eigen::Dynamic>& potential) {
+    for (std::int32_t s = 0; s < m; ++s) {
+      Eigen::Vector4d change = Eigen::Vector4d::Zero();
+      if (node_a(s) >= 0) change += potential.col(node_a(s));
+      if (node_b(s) >= 0) change -= potential.col(node_b(s));
+      normals.col(s) += g.weight[s] * change;
+    }
+  };
   // Connected components; the smallest node of each is held at zero unless it is grounded.
   detail::FaceGroups groups(static_cast<std::size_t>(n));
   const auto find = [&](std::int32_t k) { return groups.find(k); };
@@ -77,8 +88,8 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
   for (std::int32_t k = 0; k < n; ++k) {
     if (find(k) != k || grounded[k]) unknown[k] = nu++;
   }
-  Eigen::Matrix<double, 4, Eigen::Dynamic> potential = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
-  if (nu > 0) {
+  if (nu == 0) return;  // every sub-face one-sided and every face grounded by itself: nothing to solve
+  {
     Cholmod cc;
     // The lower triangle of the reduced Laplacian: diagonals and one entry per sub-face.
     cholmod_triplet* t = cholmod_allocate_triplet(static_cast<std::size_t>(nu), static_cast<std::size_t>(nu),
@@ -111,24 +122,30 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
     cholmod_factor* l = a != nullptr ? cholmod_analyze(a, cc.get()) : nullptr;
     const bool ok = l != nullptr && cholmod_factorize(a, l, cc.get()) != 0 && cc->status == CHOLMOD_OK;
     cholmod_dense* b = cholmod_zeros(static_cast<std::size_t>(nu), 4, CHOLMOD_REAL, cc.get());
-    cholmod_dense* x = nullptr;
-    if (ok && b != nullptr) {
+    // The solve, then one step of iterative refinement with the same factor: where a few weak
+    // sub-faces join large groups the Laplacian is ill-conditioned, and the first solve leaves
+    // the closure at about its condition number times round-off; the second takes that back.
+    bool solved = ok && b != nullptr;
+    for (int pass = 0; pass < 2 && solved; ++pass) {
+      const Normals4 rhs = residual_sums();
       auto* bx = static_cast<double*>(b->x);
       for (std::int32_t k = 0; k < n; ++k) {
         if (unknown[k] < 0) continue;
         for (int r = 0; r < 4; ++r) bx[r * nu + unknown[k]] = rhs(r, k);
       }
-      x = cholmod_solve(CHOLMOD_A, l, b, cc.get());
-    }
-    if (x != nullptr) {
-      const auto* xx = static_cast<const double*>(x->x);
-      for (std::int32_t k = 0; k < n; ++k) {
-        if (unknown[k] < 0) continue;
-        for (int r = 0; r < 4; ++r) potential(r, k) = xx[r * nu + unknown[k]];
+      cholmod_dense* x = cholmod_solve(CHOLMOD_A, l, b, cc.get());
+      solved = x != nullptr;
+      if (solved) {
+        Eigen::Matrix<double, 4, Eigen::Dynamic> potential = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, n);
+        const auto* xx = static_cast<const double*>(x->x);
+        for (std::int32_t k = 0; k < n; ++k) {
+          if (unknown[k] < 0) continue;
+          for (int r = 0; r < 4; ++r) potential(r, k) = xx[r * nu + unknown[k]];
+        }
+        apply(potential);
       }
+      cholmod_free_dense(&x, cc.get());
     }
-    const bool solved = x != nullptr;
-    cholmod_free_dense(&x, cc.get());
     cholmod_free_dense(&b, cc.get());
     cholmod_free_factor(&l, cc.get());
     cholmod_free_sparse(&a, cc.get());
@@ -137,12 +154,6 @@ void close_sub_faces(const ClosureGraph& g, const Normals4& target_a, const Norm
                                            "(status {})",
                                            nu, cc->status));
     }
-  }
-  for (std::int32_t s = 0; s < m; ++s) {
-    Eigen::Vector4d change = Eigen::Vector4d::Zero();
-    if (node_a(s) >= 0) change += potential.col(node_a(s));
-    if (node_b(s) >= 0) change -= potential.col(node_b(s));
-    normals.col(s) += g.weight[s] * change;
   }
 }
 

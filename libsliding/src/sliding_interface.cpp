@@ -183,6 +183,46 @@ std::int32_t bridge_components(const SideTriangles& a, const SideTriangles& b, c
   return bridges;
 }
 
+// Drops the sliver pairs (InterfaceSettings::sliver_fraction) from `pairs`, keeping at least one
+// pair per face and the overlap graph's groups as they were: a dropped pair that would join two
+// groups of the kept pairs is put back (in pair order, so the result is deterministic).
+std::int32_t drop_slivers(SubFaces& pairs, double fraction, const std::vector<double>& area_a,
+                          const std::vector<double>& area_b) {
+  if (!(fraction > 0.0) || pairs.empty()) return 0;
+  const auto na = static_cast<std::int32_t>(area_a.size()), nb = static_cast<std::int32_t>(area_b.size());
+  std::vector<std::int32_t> left_a(static_cast<std::size_t>(na), 0), left_b(static_cast<std::size_t>(nb), 0);
+  for (const Sub& s : pairs) {
+    ++left_a[static_cast<std::size_t>(s.fa)];
+    ++left_b[static_cast<std::size_t>(s.fb)];
+  }
+  std::vector<char> drop(pairs.size(), 0);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const Sub& s = pairs[i];
+    const auto fa = static_cast<std::size_t>(s.fa), fb = static_cast<std::size_t>(s.fb);
+    if (s.weight >= fraction * std::min(area_a[fa], area_b[fb]) || left_a[fa] < 2 || left_b[fb] < 2) continue;
+    drop[i] = 1;
+    --left_a[fa];
+    --left_b[fb];
+  }
+  detail::FaceGroups groups(static_cast<std::size_t>(na + nb));
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (!drop[i]) groups.join(pairs[i].fa, na + pairs[i].fb);
+  }
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (drop[i] && groups.find(pairs[i].fa) != groups.find(na + pairs[i].fb)) {
+      drop[i] = 0;
+      groups.join(pairs[i].fa, na + pairs[i].fb);
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (!drop[i]) pairs[kept++] = pairs[i];
+  }
+  const auto dropped = static_cast<std::int32_t>(pairs.size() - kept);
+  pairs.resize(kept);
+  return dropped;
+}
+
 std::string unmatched(const char* side, const std::string& domain, const std::vector<std::int32_t>& faces,
                       const std::vector<char>& matched, const mgfv::StepGeometry& g) {
   std::string list;
@@ -203,7 +243,9 @@ std::string unmatched(const char* side, const std::string& domain, const std::ve
 
 }  // namespace
 
-SlidingInterface::SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child) : child_(child) {
+SlidingInterface::SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child,
+                                   InterfaceSettings settings)
+    : child_(child), settings_(settings) {
   const Domain& d = tree.domain(child);
   if (d.parent < 0) throw TreeError(fmt::format("domain '{}' is the root: it has no interface", d.name));
   name_ = d.name;
@@ -249,6 +291,13 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   const std::string missing = unmatched("child's", name_, faces_a_, matched_a, g) +
                               unmatched("parent's", name_, faces_b_, matched_b, g);
   if (!missing.empty()) throw InterfaceError("sliding interface: faces without a partner" + missing);
+  std::int32_t slivers = 0;
+  if (settings_.sliver_fraction > 0.0) {
+    std::vector<double> area_a(faces_a_.size()), area_b(faces_b_.size());
+    for (std::size_t i = 0; i < faces_a_.size(); ++i) area_a[i] = g.mean_area.col(faces_a_[i]).norm();
+    for (std::size_t i = 0; i < faces_b_.size(); ++i) area_b[i] = g.mean_area.col(faces_b_[i]).norm();
+    slivers = drop_slivers(pairs, settings_.sliver_fraction, area_a, area_b);
+  }
   // What one side covers and the other does not (a strip along the rim of a hole in both sides,
   // e.g. where a hub crosses a turning cylinder's cap: the turning side's nodes move on chords,
   // so its hole shrinks during the step) becomes one-sided sub-faces: walls of that side's cells.
@@ -269,6 +318,7 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
 
   // Targets: each face's own 4-D normal out of the child region.
   InterfaceReport report;
+  report.merged_slivers = slivers;
   Normals4 target_a(4, static_cast<Eigen::Index>(faces_a_.size())), target_b(4, static_cast<Eigen::Index>(faces_b_.size()));
   for (std::size_t i = 0; i < faces_a_.size(); ++i) {
     target_a.col(static_cast<Eigen::Index>(i)) << g.mean_area.col(faces_a_[i]), g.swept[faces_a_[i]];

@@ -73,11 +73,12 @@ mgfv::CouplingFaces joined(const std::vector<mgfv::CouplingFaces>& parts) {
 
 }  // namespace
 
-TreeFlow::TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings)
+TreeFlow::TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings,
+                   InterfaceSettings interfaces)
     : tree_(std::move(tree)),
       grid_(composite_grid(tree_)),
       op_(grid_.topology, composite_conditions(tree_, grid_, conditions), settings) {
-  for (int k = 1; k < tree_.size(); ++k) interfaces_.emplace_back(tree_, grid_, k);
+  for (int k = 1; k < tree_.size(); ++k) interfaces_.emplace_back(tree_, grid_, k, interfaces);
 }
 
 Eigen::Matrix3Xd TreeFlow::nodes(const RelativeMotions& motions) const {

@@ -29,15 +29,30 @@ struct InterfaceReport {
   std::int32_t sub_faces = 0;
   std::int32_t bridges = 0;  // of them, sub-faces that join groups of faces that only touch
   std::int32_t one_sided = 0;  // of them, walls of one side where the other does not cover it
+  std::int32_t merged_slivers = 0;  // face pairs left without a sub-face of their own (InterfaceSettings)
   ClosureError before_a, before_b;  // of the geometric estimate
   ClosureError after_a, after_b;    // after the correction
   double area_a = 0.0, area_b = 0.0;  // total mean areas of the two sides
 };
 
+/// How couple() builds the sub-faces.
+struct InterfaceSettings {
+  // Face pairs that overlap in less than this fraction of the smaller face's area (a corner of
+  // one face over a corner of the other: most of the pairs of two unrelated triangulations, a
+  // small part of the area) get no sub-face of their own: the closure puts their share on the
+  // pairs next to them, so both sides still close exactly, and every residual has fewer faces.
+  // Pairs are kept wherever dropping them would leave a face without a sub-face or split the
+  // overlap graph. 0 (the default): every pair is a sub-face. On the coarse aircraft grid 0.01,
+  // 0.03, 0.1 leave 71, 62, 49 % of the sub-faces (bench_aircraft_interfaces' fourth argument);
+  // but with 0.05 the tiny grid's disk-mode flight diverged at the body sphere's interface
+  // soon after the grid began to move, so it stays off until that is understood.
+  double sliver_fraction = 0.0;
+};
+
 class SlidingInterface {
  public:
   /// The interface of `child` (not the root). Throws TreeError for a root.
-  SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child);
+  SlidingInterface(const DomainTree& tree, const CompositeGrid& grid, int child, InterfaceSettings settings = {});
 
   /// Appends this step's sub-faces to `out`. The geometry is the operator's of this step
   /// (before coupling faces are set); x_old, x_new the composite node positions; the centre is
@@ -54,6 +69,7 @@ class SlidingInterface {
 
  private:
   int child_ = 0;
+  InterfaceSettings settings_;
   std::string name_;
   std::vector<std::int32_t> faces_a_, faces_b_;  // composite face indices of either side
 };

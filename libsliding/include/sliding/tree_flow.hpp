@@ -23,7 +23,8 @@ class TreeFlow {
  public:
   /// Throws TreeError naming the domain and tag for a tag without a condition, a condition for
   /// a tag that the domain's mesh does not have, or one given for an interface tag.
-  TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings);
+  TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings,
+           InterfaceSettings interfaces = {});
 
   /// Moves the grids from the motions at t^n to those at t^{n+1} (check_motions on both),
   /// prepares the operator and couples every interface: the interfaces in parallel on the
