@@ -55,7 +55,7 @@ if(EVTOL_BUILD_APPS)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
     RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle
-    IOXML IOLegacy)
+    IOXML IOLegacy FiltersCore)
   add_subdirectory(apps/evtol)
 endif()
 

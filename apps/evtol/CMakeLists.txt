@@ -55,6 +55,7 @@ add_executable(evtol_app
   tune_command.cpp
   fly_command.cpp
   fly_cfd.cpp
+  flow_picture.cpp
   case_layout.cpp
   flow_command.cpp
   flow_case.cpp

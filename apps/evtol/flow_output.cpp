@@ -117,8 +117,9 @@ VtkSeries::VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, bool domain_a
 
 VtkSeries::~VtkSeries() = default;
 
-void VtkSeries::write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
-                      const mgfv::IdealGas& gas) {
+vtkUnstructuredGrid* VtkSeries::grid() const { return grid_->grid; }
+
+void VtkSeries::update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas) {
   Grid& g = *grid_;
   for (Eigen::Index i = 0; i < nodes.cols(); ++i) g.points->SetPoint(i, nodes(0, i), nodes(1, i), nodes(2, i));
   g.points->Modified();
@@ -135,6 +136,12 @@ void VtkSeries::write(const OutputDir& out, int step, double t, const Eigen::Mat
                           static_cast<vtkDataArray*>(g.time)}) {
     a->Modified();
   }
+}
+
+void VtkSeries::write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
+                      const mgfv::IdealGas& gas) {
+  update(t, nodes, q, gas);
+  Grid& g = *grid_;
   const std::filesystem::path path = out.file(step_file(step));
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(path.string().c_str());

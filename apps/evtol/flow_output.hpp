@@ -18,6 +18,8 @@
 #include "mgfv/mesh.hpp"
 #include "output_dir.hpp"
 
+class vtkUnstructuredGrid;
+
 namespace evtol::app::flow {
 
 /// The cells of a mesh as a VTK unstructured grid, one .vtu per saved step: the node positions
@@ -37,6 +39,10 @@ class VtkSeries {
   /// Writes flow/step_<step>.vtu (six digits) into `out`.
   void write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
              const mgfv::IdealGas& gas);
+  /// Sets the grid's nodes and cell data without writing (for pictures of it).
+  void update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas);
+  /// The grid as last updated or written: nodes and the cell arrays rho, velocity, p, Mach.
+  [[nodiscard]] vtkUnstructuredGrid* grid() const;
   /// Writes the index of the files written so far, flow.pvd.
   void write_index(const OutputDir& out) const;
 

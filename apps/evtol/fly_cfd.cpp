@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -20,6 +22,7 @@
 #include "embedded_cases.hpp"
 #include "flight_case_reader.hpp"
 #include "flow_output.hpp"
+#include "flow_picture.hpp"
 #include "fly_outputs.hpp"
 #include "grid/aircraft_grid.hpp"
 #include "grid/grid_presets.hpp"
@@ -169,6 +172,41 @@ class FlowSeries {
     series_.write(out, static_cast<int>(f.steps_done()), t, x, cfd::to_si(f.flow_state(), u), f.settings().flow.gas);
   }
   void finish(const OutputDir& out) const { series_.write_index(out); }
+  // The paper's Figs. 10-12 for the current state: figures/flow_<label>_iso.png (|u| = 10 m/s)
+  // and figures/flow_<label>_slice.png (the speed through the front port pair's axis).
+  void pictures(const OutputDir& out, const cfd::CoupledFlight& f, const std::string& label) {
+    const cfd::FlowUnits& u = f.settings().units;
+    const Eigen::Matrix3Xd x = f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * u.length_m;
+    const double t = (static_cast<double>(f.steps_done()) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
+    series_.update(t, x, cfd::to_si(f.flow_state(), u), f.settings().flow.gas);
+    std::vector<grid::TaggedTriangles> walls;
+    const mgfv::SolverTopology& topo = f.flow().grid().topology;
+    for (const std::int32_t tag : f.wall_tags()) {
+      grid::TaggedTriangles w{f.flow().grid().tag_names[static_cast<std::size_t>(tag)], {}};
+      for (std::int32_t face = 0; face < topo.faces(); ++face) {
+        if (topo.boundary_tag[static_cast<std::size_t>(face)] != tag) continue;
+        for (std::int32_t k = topo.tri_offset[static_cast<std::size_t>(face)];
+             k < topo.tri_offset[static_cast<std::size_t>(face) + 1]; ++k) {
+          const auto& tri = topo.tris[static_cast<std::size_t>(k)];
+          w.triangles.push_back({x.col(tri[0]), x.col(tri[1]), x.col(tri[2])});
+        }
+      }
+      walls.push_back(std::move(w));
+    }
+    const cfd::AircraftPose pose = f.pose();
+    FlowPictureView view;
+    view.aircraft_centre = pose.centre_of_mass_m;
+    view.aircraft_size_m = f.layout().geometry.envelope_m.maxCoeff();
+    view.pair_axis_point = pose.centre_of_mass_m + pose.attitude * (f.layout().props[4].centre - f.layout().centre_of_mass);
+    view.speed_mps = f.settings().footprint_speed_mps;
+    view.title = fmt::format("t = {:.3f} s: |u| = {:g} m/s", t, view.speed_mps);
+    write_isosurface_png(series_.grid(), walls, view, out.file("figures/flow_" + label + "_iso.png"));
+    view.title = fmt::format("t = {:.3f} s: speed through the coaxial pair 5-6, 0 to {:g} m/s", t,
+                             view.slice_max_speed_mps);
+    write_pair_slice_png(series_.grid(), walls, view, out.file("figures/flow_" + label + "_slice.png"));
+    ++pictures_;
+  }
+  [[nodiscard]] int pictures_written() const { return pictures_; }
   [[nodiscard]] int files() const { return series_.files(); }
   [[nodiscard]] int last_step() const { return series_.last_step(); }
 
@@ -179,6 +217,14 @@ class FlowSeries {
     return m;
   }
   flow::VtkSeries series_;
+  int pictures_ = 0;
+};
+
+// When the paper shows the flow (Figs. 10-12): t = 0.72 s and 1.76 s of the climb, and one
+// second into the yaw.
+struct PictureTimes {
+  std::vector<std::pair<double, std::string>> at{{0.72, "t0.72"}, {1.76, "t1.76"}};
+  bool yaw_done = false;
 };
 
 }  // namespace
@@ -268,6 +314,8 @@ int run_fly_cfd(const FlyOptions& options) {
   }
 
   FlowSeries series(f);
+  PictureTimes pictures;
+  std::optional<double> yaw_start;
   std::vector<double> wall(static_cast<std::size_t>(f.steps_done()), 0.0);
   const int every = m.cfd.output_every;
   auto last_print = Clock::now();
@@ -279,6 +327,15 @@ int run_fly_cfd(const FlyOptions& options) {
       wall.push_back(seconds_since(t0));
       const long n = f.steps_done();
       if (every > 0 && n % every == 0) series.write(out, f);
+      if (!f.history().empty() && f.history().back().sample.yawing && !yaw_start) yaw_start = f.history().back().sample.t_s;
+      while (!pictures.at.empty() && f.time_s() >= pictures.at.front().first) {
+        series.pictures(out, f, pictures.at.front().second);
+        pictures.at.erase(pictures.at.begin());
+      }
+      if (yaw_start && !pictures.yaw_done && f.time_s() >= *yaw_start + 1.0) {
+        series.pictures(out, f, "yaw");
+        pictures.yaw_done = true;
+      }
       if (m.cfd.checkpoint_every > 0 && n % m.cfd.checkpoint_every == 0) {
         const std::filesystem::path file = checkpoints / cfd::checkpoint_name(n);
         cfd::write_checkpoint(file, cfd::Checkpoint{print, f.records(), f.flow_state()});
@@ -309,6 +366,7 @@ int run_fly_cfd(const FlyOptions& options) {
   }
   if (printed) fmt::print(stderr, "\n");
   if (run.status == "completed" && series.last_step() != static_cast<int>(f.steps_done())) series.write(out, f);
+  if (run.status == "completed") series.pictures(out, f, "end");
   series.finish(out);
   run.flow_files = series.files();
   run.wall_time_s = seconds_since(start);

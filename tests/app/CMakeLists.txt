@@ -43,6 +43,7 @@ set(_cfd_short --set flight.end_time_s=0.02 --set cfd.courant=0.5 --set cfd.spin
                --set cfd.checkpoint_every=5 --set cfd.output_every=5)
 evtol_cli_test("fly --aero disk flies on the tiny grid" CODE 0 OUT ${_work}/fly-disk
                FILES history.csv flow_steps.csv summary.json flow.pvd flow/step_000005.vtu grid/outer.msh figures/altitude_yaw.png
+                     figures/flow_end_iso.png figures/flow_end_slice.png
                REGEX "flow steps"
                ARGS fly --aero disk ${_cfd_short} --checkpoints ${_work}/fly-disk-checkpoints --out ${_work}/fly-disk)
 evtol_cli_test("fly --aero disk restarts from its checkpoint" CODE 0 OUT ${_work}/fly-disk-restart

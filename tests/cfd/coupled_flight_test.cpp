@@ -188,3 +188,36 @@ TEST_CASE("a blades-mode flight turns its rotors through the spin-up and flies",
   // The blades carry load: the pressure on the walls lifts the aircraft.
   CHECK(f.records().back().loads.force_world_N.y() > 0.0);
 }
+
+TEST_CASE("sub-iterations repeat a step from the committed state with relaxed loads", "[cfd][coupled]") {
+  const Setup s(grid::AeroMode::disk, "coupled_sub");
+  cfd::CfdSettings settings = disk_settings();
+  settings.courant = 0.5;  // one control interval per flow step: sub-iterations need whole intervals
+  settings.spinup_s = 0.004;
+  settings.sub_iterations = 3;
+  settings.relaxation = 0.5;
+  cfd::CoupledFlight f = s.flight(settings);
+  REQUIRE(f.intervals_per_block() == 1);
+  REQUIRE(f.steps_per_block() == 1);
+  while (f.steps_done() < f.spinup_steps() + 3) (void)f.step();
+  REQUIRE(f.flow_state().allFinite());
+  const auto& recs = f.records();
+  for (long n = f.spinup_steps(); n < f.steps_done(); ++n) {
+    const cfd::FlowStepRecord& r = recs[static_cast<std::size_t>(n)];
+    INFO("flow step " << n);
+    CHECK(r.sub_iterations == 3);
+    CHECK(std::isfinite(r.load_change));
+    // The last pass held the loads relaxed twice towards the flow's, not those of the step before.
+    CHECK(r.applied.force_world_N != recs[static_cast<std::size_t>(n) - 1].loads.force_world_N);
+  }
+  // The flight went on from the committed state: one row per control interval, no repeats.
+  CHECK(f.history().size() == static_cast<std::size_t>(f.steps_done()));
+
+  // The same steps without sub-iterations differ, and only after the release.
+  settings.sub_iterations = 1;
+  cfd::CoupledFlight g = s.flight(settings);
+  while (g.steps_done() < f.steps_done()) (void)g.step();
+  CHECK(g.records()[static_cast<std::size_t>(f.spinup_steps()) - 1].loads.force_world_N ==
+        recs[static_cast<std::size_t>(f.spinup_steps()) - 1].loads.force_world_N);
+  CHECK(g.records().back().applied.force_world_N != recs.back().applied.force_world_N);
+}

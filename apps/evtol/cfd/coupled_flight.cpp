@@ -47,7 +47,7 @@ sliding::TreeFlow make_flow(sliding::DomainTree tree, const mgfv::OperatorSettin
 }
 
 // The aircraft's walls: the composite tags whose condition is a slip wall.
-std::vector<std::int32_t> wall_tags(const sliding::TreeFlow& flow) {
+std::vector<std::int32_t> aircraft_wall_tags(const sliding::TreeFlow& flow) {
   const sliding::TreeConditions c = aircraft_conditions(flow.tree(), {});
   std::vector<std::int32_t> tags;
   for (int k = 0; k < flow.tree().size(); ++k) {
@@ -158,7 +158,7 @@ CoupledFlight::CoupledFlight(const flight::FlightCase& flight_case, const flight
       mode_(mode),
       settings_(settings),
       flow_(make_flow(std::move(tree), settings.flow)),
-      wall_tags_(wall_tags(flow_)),
+      wall_tags_(aircraft_wall_tags(flow_)),
       footprint_(flow_.grid().topology, flow_.grid().global_tag(grid::kOuter, "ground")),
       aero_(mode == grid::AeroMode::disk
                 ? std::optional<flight::PropellerLawModel>(

@@ -94,6 +94,8 @@ class CoupledFlight {
   void set_flow_state(const mgfv::States& q);
   [[nodiscard]] const sliding::TreeFlow& flow() const { return flow_; }
   [[nodiscard]] std::int32_t cells() const { return flow_.grid().topology.cells; }
+  /// The composite tags of the aircraft's walls (fuselage, arms, hubs, blades).
+  [[nodiscard]] const std::vector<std::int32_t>& wall_tags() const { return wall_tags_; }
   /// The aircraft's pose now (the end of the last step).
   [[nodiscard]] AircraftPose pose() const;
   [[nodiscard]] const grid::GridLayout& layout() const { return layout_; }

@@ -1,0 +1,92 @@
+// The coupled CFD flight's cost: wall time per simulated second of `evtol fly --aero disk|blades`
+// on a grid of `evtol mesh`, and where a flow step's time goes (the flight loop, grid motion,
+// step geometry, interfaces once per step, disk sources, the inner iterations, which hold the
+// fluxes, gradients and the interfaces' exchange, the wall loads and footprint, a checkpoint).
+// The default case (examples/takeoff_yaw/alt12.toml) with its [cfd] settings; the spin-up is
+// cut to two flow steps so that the steps timed are flight steps.
+// Usage: bench_cfd_flight GRID_DIR disk|blades [flight steps, default 8]
+// (GRID_DIR: the `grid` folder that `evtol mesh --aero MODE` wrote for the default case).
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "case_file.hpp"
+#include "cfd/aircraft_tree.hpp"
+#include "cfd/checkpoint.hpp"
+#include "cfd/coupled_flight.hpp"
+#include "flight_case_reader.hpp"
+#include "grid/grid_presets.hpp"
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: bench_cfd_flight GRID_DIR disk|blades [flight steps]\n");
+    return 2;
+  }
+  namespace grid = evtol::grid;
+  namespace cfd = evtol::cfd;
+  const auto mode = grid::parse_aero_mode(argv[2]);
+  if (!mode) {
+    std::fprintf(stderr, "mode '%s': expected disk or blades\n", argv[2]);
+    return 2;
+  }
+  const int steps = argc > 3 ? std::max(1, std::atoi(argv[3])) : 8;
+  evtol::app::CaseFile file = evtol::app::CaseFile::from_file(EVTOL_EXAMPLES_DIR "/takeoff_yaw/alt12.toml");
+  const evtol::app::MeshCase m = evtol::app::read_mesh_case(file);
+  const evtol::flight::PreparedFlight prepared = evtol::flight::prepare(m.flight);
+  const evtol::flight::AircraftMassModel mass = evtol::flight::mass_model(m.flight.geometry, m.flight.mass_kg);
+  const grid::GridLayout layout =
+      grid::make_grid_layout(m.flight.geometry, mass.centre_of_mass_m.y(), m.flight.start_clearance_m, m.grid);
+  cfd::CfdSettings settings = m.cfd.settings;
+  cfd::CoupledFlight probe(m.flight, prepared, layout, cfd::aircraft_tree(argv[1], layout), *mode, settings);
+  settings.spinup_s = 2.0 * probe.flow_dt_s();
+  cfd::CoupledFlight f(m.flight, prepared, layout, cfd::aircraft_tree(argv[1], layout), *mode, settings);
+  while (!f.released()) (void)f.step();
+
+  cfd::CoupledFlight::StepTimes sum;
+  double wall = 0.0;
+  long iterations = 0;
+  for (int n = 0; n < steps; ++n) {
+    const auto t0 = std::chrono::steady_clock::now();
+    iterations += f.step().inner_iterations;
+    wall += since(t0);
+    const auto& t = f.last_times();
+    sum.flight += t.flight;
+    sum.grid_motion += t.grid_motion;
+    sum.geometry += t.geometry;
+    sum.interfaces += t.interfaces;
+    sum.sources += t.sources;
+    sum.inner += t.inner;
+    sum.loads += t.loads;
+  }
+  const std::filesystem::path ckpt = std::filesystem::temp_directory_path() / "bench_cfd_flight.ckpt";
+  const auto t0 = std::chrono::steady_clock::now();
+  cfd::write_checkpoint(ckpt, cfd::Checkpoint{0, f.records(), f.flow_state()});
+  const double checkpoint = since(t0);
+  std::filesystem::remove(ckpt);
+
+  const double per_step = wall / steps;
+  const auto pct = [&](double x) { return 100.0 * x / wall; };
+  std::printf("%s, %s: %d cells, flow step %.4g s, %d threads\n", argv[1], argv[2], f.cells(), f.flow_dt_s(),
+              omp_get_max_threads());
+  std::printf("per flow step %.3f s (%.1f inner iterations), %.0f s of wall time per simulated second\n", per_step,
+              static_cast<double>(iterations) / steps, per_step / f.flow_dt_s());
+  std::printf("shares: flight loop %.2f %%, grid motion %.2f %%, step geometry %.2f %%, interfaces once %.2f %%, "
+              "disk sources %.2f %%, inner iterations %.2f %% (fluxes, gradients, exchange), loads and footprint "
+              "%.2f %%\n",
+              pct(sum.flight), pct(sum.grid_motion), pct(sum.geometry), pct(sum.interfaces), pct(sum.sources),
+              pct(sum.inner), pct(sum.loads));
+  std::printf("a checkpoint: %.3f s (%.1f %% of a step)\n", checkpoint, 100.0 * checkpoint / per_step);
+  return 0;
+}
