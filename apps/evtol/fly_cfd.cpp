@@ -354,10 +354,17 @@ int run_fly_cfd(const FlyOptions& options) {
     }
   } catch (const mgfv::FlowError& e) {
     run.status = "diverged";
-    run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,
-                              f.time_s(), e.what(),
-                              run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
-  } catch (const std::runtime_error& e) {
+    // libmgfv speaks in solver units; say where that is in the grid and in metres too.
+    const int domain = f.flow().grid().domain_of_cell(e.cell());
+    const Eigen::Vector3d x = f.flow().op().geometry().cell_centre.col(e.cell()) * f.settings().units.length_m;
+    run.message = fmt::format("flow step {} (t = {:.4f} s): {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); last good "
+                              "checkpoint: {}",
+                              f.steps_done() + 1, f.time_s(), e.what(), f.flow().tree().domain(domain).name, x.x(),
+                              x.y(), x.z(), run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
+  } catch (const std::exception& e) {
+    // A checkpoint that cannot be written stops the run as it is; anything else that stops the
+    // flight (a non-finite rigid state, a pose out of the middle domain's reach) is reported
+    // with what was flown up to there.
     if (dynamic_cast<const cfd::CheckpointError*>(&e) != nullptr) throw;
     run.status = "failed";
     run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,

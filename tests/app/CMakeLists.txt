@@ -87,3 +87,21 @@ evtol_cli_test("fly refuses a target below the start" CODE 2 OUT ${_work}/fly-ba
 evtol_cli_test("fly warns about a yaw target it cannot reach in time" CODE 0 OUT ${_work}/fly-warn
                REGEX "warning.*needs [0-9.]+ s to reach"
                ARGS fly --set flight.end_time_s=2.9 --out ${_work}/fly-warn)
+
+# A diverging CFD flight (a 2 ms flow step is too long for the tiny grid's inner loop: README)
+# stops as libmgfv reports it, names the domain, the position in metres and the last good
+# checkpoint, exits 1 and keeps what it flew (summary.json status "diverged").
+set(_fly_diverged ${_work}/fly-diverged)
+add_test(NAME "cli: fly --aero disk diverged run, clean" COMMAND ${CMAKE_COMMAND} -E rm -rf ${_fly_diverged}
+         ${_fly_diverged}.checkpoints)
+evtol_cli_test("fly --aero disk diverged run names the cell and the last good checkpoint" CODE 1
+               REGEX "diverged: flow step [0-9]+ .*unphysical flow state in cell .*domain '[a-z0-9]+'.* m\\); last good checkpoint: .*step_000000[0-9]0\\.ckpt"
+               ARGS fly --aero disk --set cfd.courant=0.5 --set cfd.spinup_s=0.03 --set flight.end_time_s=0.1
+                    --set cfd.checkpoint_every=10 --out ${_fly_diverged})
+add_test(NAME "cli: fly --aero disk diverged run keeps its summary" COMMAND ${CMAKE_COMMAND}
+         -DFILE=${_fly_diverged}/summary.json -DPATTERN=status.:.\"diverged -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: fly --aero disk diverged run, clean" PROPERTIES LABELS unit FIXTURES_SETUP fly_diverged_clean)
+set_tests_properties("cli: fly --aero disk diverged run names the cell and the last good checkpoint" PROPERTIES
+                     FIXTURES_REQUIRED fly_diverged_clean FIXTURES_SETUP fly_diverged)
+set_tests_properties("cli: fly --aero disk diverged run keeps its summary" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED fly_diverged)
