@@ -5,3 +5,7 @@ target_compile_definitions(cfd_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT
 evtol_catch_test(cfd_coupled_tests SOURCES coupled_flight_test.cpp LIBS evtol_cfd LABELS unit)
 target_compile_definitions(cfd_coupled_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes"
   EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
+# A longer disk flight (about 17 minutes on two cores): outside CI.
+evtol_catch_test(cfd_coupled_slow_tests SOURCES coupled_flight_slow_test.cpp LIBS evtol_cfd LABELS slow)
+target_compile_definitions(cfd_coupled_slow_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes"
+  EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
