@@ -159,11 +159,11 @@ void write_pair_slice_png(vtkUnstructuredGrid* flow, const std::vector<grid::Tag
   add_polydata(r, cutter->GetOutput(), none, 1.0, true, lut, 0.0, view.slice_max_speed_mps);
   add_polydata(r, wall_polydata(walls), grey, 1.0, false);
   add_title(r, view.title);
-  const Eigen::Vector3d focus(view.pair_axis_point.x(), view.pair_axis_point.y() - 0.5 * view.aircraft_size_m,
-                              view.pair_axis_point.z());
-  // Straight at the plane, from the side the pair stands on.
+  // Straight at the plane, from the side the pair stands on, far enough back to see the wake
+  // from the rotors down to the ground.
+  const Eigen::Vector3d focus(view.aircraft_centre.x(), 0.5 * view.pair_axis_point.y(), view.pair_axis_point.z());
   const double side = view.pair_axis_point.z() >= 0.0 ? 1.0 : -1.0;
-  render(r, focus, focus + Eigen::Vector3d(0.0, 0.0, side * 2.2 * view.aircraft_size_m), path, "slice picture");
+  render(r, focus, focus + Eigen::Vector3d(0.0, 0.0, side * 3.5 * view.aircraft_size_m), path, "slice picture");
 }
 
 }  // namespace evtol::app
