@@ -97,6 +97,12 @@ std::optional<double> steady_footprint(const std::vector<cfd::CoupledRow>& rows,
   return v[v.size() / 2];
 }
 
+double max_footprint(const std::vector<cfd::FlowStepRecord>& records) {
+  double x = 0.0;
+  for (const cfd::FlowStepRecord& r : records) x = std::max(x, r.footprint_m);
+  return x;
+}
+
 struct RunRecord {
   std::string status = "completed", message;
   double wall_time_s = 0.0;
@@ -129,13 +135,11 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   long long iterations = 0;
   int max_iterations = 0, capped = 0;
   double worst_drop = 0.0;
-  double fp_max = 0.0;
   for (const cfd::FlowStepRecord& r : f.records()) {
     iterations += r.inner_iterations;
     max_iterations = std::max(max_iterations, r.inner_iterations);
     capped += r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap) ? 1 : 0;
     if (r.first_residual > 0.0) worst_drop = std::max(worst_drop, r.final_residual / r.first_residual);
-    fp_max = std::max(fp_max, r.footprint_m);
   }
   const auto steps = static_cast<double>(std::max<std::size_t>(1, f.records().size()));
   j.key("inner").begin_object();
@@ -145,7 +149,7 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("worst_residual_drop").value(worst_drop);
   j.end_object();
   j.key("ground_footprint_speed_mps").value(f.settings().footprint_speed_mps);
-  j.key("ground_footprint_max_m").value(fp_max);
+  j.key("ground_footprint_max_m").value(max_footprint(f.records()));
   const std::optional<double> steady = steady_footprint(f.history(), s);
   j.key("ground_footprint_steady_m");
   if (steady) j.value(*steady);
@@ -166,32 +170,33 @@ class FlowSeries {
  public:
   explicit FlowSeries(const cfd::CoupledFlight& f) : series_(meshes(f), true) {}
   void write(const OutputDir& out, const cfd::CoupledFlight& f) {
-    const cfd::FlowUnits& u = f.settings().units;
-    const Eigen::Matrix3Xd x = f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * u.length_m;
-    const double t = (static_cast<double>(f.steps_done()) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
-    series_.write(out, static_cast<int>(f.steps_done()), t, x, cfd::to_si(f.flow_state(), u), f.settings().flow.gas);
+    series_.write(out, static_cast<int>(f.steps_done()), f.time_s(), nodes_m(f),
+                  cfd::to_si(f.flow_state(), f.settings().units), f.settings().flow.gas);
   }
   void finish(const OutputDir& out) const { series_.write_index(out); }
   // The paper's Figs. 10-12 for the current state: figures/flow_<label>_iso.png (|u| = 10 m/s)
   // and figures/flow_<label>_slice.png (the speed through the front port pair's axis).
   void pictures(const OutputDir& out, const cfd::CoupledFlight& f, const std::string& label) {
-    const cfd::FlowUnits& u = f.settings().units;
-    const Eigen::Matrix3Xd x = f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * u.length_m;
-    const double t = (static_cast<double>(f.steps_done()) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
-    series_.update(t, x, cfd::to_si(f.flow_state(), u), f.settings().flow.gas);
-    std::vector<grid::TaggedTriangles> walls;
+    const Eigen::Matrix3Xd x = nodes_m(f);
+    const double t = f.time_s();
+    series_.update(t, x, cfd::to_si(f.flow_state(), f.settings().units), f.settings().flow.gas);
+    // The aircraft's walls at the pose, one list per wall tag, in one pass over the faces.
     const mgfv::SolverTopology& topo = f.flow().grid().topology;
+    std::vector<grid::TaggedTriangles> walls;
+    std::vector<int> wall_of(f.flow().grid().tag_names.size(), -1);
     for (const std::int32_t tag : f.wall_tags()) {
-      grid::TaggedTriangles w{f.flow().grid().tag_names[static_cast<std::size_t>(tag)], {}};
-      for (std::int32_t face = 0; face < topo.faces(); ++face) {
-        if (topo.boundary_tag[static_cast<std::size_t>(face)] != tag) continue;
-        for (std::int32_t k = topo.tri_offset[static_cast<std::size_t>(face)];
-             k < topo.tri_offset[static_cast<std::size_t>(face) + 1]; ++k) {
-          const auto& tri = topo.tris[static_cast<std::size_t>(k)];
-          w.triangles.push_back({x.col(tri[0]), x.col(tri[1]), x.col(tri[2])});
-        }
+      wall_of[static_cast<std::size_t>(tag)] = static_cast<int>(walls.size());
+      walls.push_back({f.flow().grid().tag_names[static_cast<std::size_t>(tag)], {}});
+    }
+    for (std::int32_t face = 0; face < topo.faces(); ++face) {
+      const std::int32_t tag = topo.boundary_tag[static_cast<std::size_t>(face)];
+      if (tag < 0 || wall_of[static_cast<std::size_t>(tag)] < 0) continue;
+      auto& tris = walls[static_cast<std::size_t>(wall_of[static_cast<std::size_t>(tag)])].triangles;
+      for (std::int32_t k = topo.tri_offset[static_cast<std::size_t>(face)];
+           k < topo.tri_offset[static_cast<std::size_t>(face) + 1]; ++k) {
+        const auto& tri = topo.tris[static_cast<std::size_t>(k)];
+        tris.push_back({x.col(tri[0]), x.col(tri[1]), x.col(tri[2])});
       }
-      walls.push_back(std::move(w));
     }
     const cfd::AircraftPose pose = f.pose();
     FlowPictureView view;
@@ -211,6 +216,10 @@ class FlowSeries {
   [[nodiscard]] int last_step() const { return series_.last_step(); }
 
  private:
+  // The composite nodes at the current pose, in metres.
+  static Eigen::Matrix3Xd nodes_m(const cfd::CoupledFlight& f) {
+    return f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * f.settings().units.length_m;
+  }
   static std::vector<const mgfv::Mesh*> meshes(const cfd::CoupledFlight& f) {
     std::vector<const mgfv::Mesh*> m;
     for (int k = 0; k < f.flow().tree().size(); ++k) m.push_back(&f.flow().tree().domain(k).mesh);
@@ -398,11 +407,7 @@ int run_fly_cfd(const FlyOptions& options) {
              options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s,
              run.wall_time_s / std::max(1e-9, static_cast<double>(f.steps_done()) * f.flow_dt_s()));
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
-             [&] {
-               double x = 0.0;
-               for (const auto& r : f.records()) x = std::max(x, r.footprint_m);
-               return x;
-             }());
+             max_footprint(f.records()));
   fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),
              options.grid_dir ? "" : ", grid/");
   if (run.status != "completed") {

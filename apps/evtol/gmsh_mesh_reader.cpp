@@ -1,32 +1,16 @@
 #include "gmsh_mesh_reader.hpp"
 
 #include <gmsh.h>
-#include <omp.h>
 
 #include <stdexcept>
 #include <unordered_map>
 
 #include <fmt/format.h>
 
+#include "gmsh_session.hpp"
+
 namespace evtol::app {
 namespace {
-
-// The gmsh API is a process-wide singleton: initialise it for the read and finalise after.
-// Starting, gmsh sets the process's OpenMP thread count to its General.NumThreads (1): the
-// caller's is restored after, or the solver that reads a mesh would run on one thread.
-struct GmshSession {
-  GmshSession() : threads(omp_get_max_threads()) {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() {
-    gmsh::finalize();
-    omp_set_num_threads(threads);
-  }
-  int threads;
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
 
 struct VolumeType {
   int msh_type;

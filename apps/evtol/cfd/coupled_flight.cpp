@@ -255,11 +255,12 @@ CoupledFlight::Block CoupledFlight::fly_block(FlightPart& part) const {
     row.released = true;
     if (i == 0) b.start = row.sample.state;
     b.rows.push_back(row);
-    b.rotors = part.stepper.rotors();
-    const control::PropellerSpeeds m = mean_square([&](double tau) { return b.rotors.at(tau); }, interval);
+    const flight::RotorSpeeds& rotors = part.stepper.rotors();
+    const control::PropellerSpeeds m = mean_square([&](double tau) { return rotors.at(tau); }, interval);
     for (std::size_t k = 0; k < 8; ++k) b.mean_omega_squared[k] += m[k] / intervals_per_block_;
+    if (intervals_per_block_ == 1) b.rotors = rotors;
     if (mode_ == grid::AeroMode::blades) {
-      const control::PropellerSpeeds turn = b.rotors.turn(interval);
+      const control::PropellerSpeeds turn = rotors.turn(interval);
       for (std::size_t k = 0; k < 8; ++k) part.rotor_angle[k] += sense[k] * turn[k];
     }
     part.stepper.advance(aero_);
@@ -276,13 +277,14 @@ AircraftPose CoupledFlight::pose_in(const Block& b, double fraction) const {
   if (mode_ == grid::AeroMode::blades) {
     if (fraction >= 1.0) {
       p.rotor_angle_rad = b.angle_end;
-    } else if (!released() || intervals_per_block_ > 1) {
-      // Spin-up blocks are one flow step; blocks of several intervals have one flow step too.
-      for (std::size_t k = 0; k < 8; ++k) p.rotor_angle_rad[k] = b.angle_start[k] + fraction * (b.angle_end[k] - b.angle_start[k]);
-    } else {
+    } else if (b.rotors) {
       const std::array<double, 8> sense = rotor_senses(prepared_.mass.layout);
-      const control::PropellerSpeeds turn = b.rotors.turn(fraction * prepared_.settings.interval_s);
+      const control::PropellerSpeeds turn = b.rotors->turn(fraction * prepared_.settings.interval_s);
       for (std::size_t k = 0; k < 8; ++k) p.rotor_angle_rad[k] = b.angle_start[k] + sense[k] * turn[k];
+    } else {
+      // One flow step over the block: its ends are exact, the mid-step pose (disks, moment
+      // centre) does not depend on the rotor angles.
+      for (std::size_t k = 0; k < 8; ++k) p.rotor_angle_rad[k] = b.angle_start[k] + fraction * (b.angle_end[k] - b.angle_start[k]);
     }
   }
   return p;
@@ -375,7 +377,8 @@ const FlowStepRecord& CoupledFlight::step() {
     commit(b, r);
     return records_.back();
   }
-  if (settings_.sub_iterations == 1 || sub_ > 0 || steps_per_block_ > 1) {
+  // (The constructor refuses sub-iterations where a control interval holds several flow steps.)
+  if (settings_.sub_iterations == 1) {
     if (sub_ == 0) block_ = fly_block(part_);
     times_.flight = seconds_since(start);
     FlowStepRecord r = flow_step(*block_, sub_);
@@ -395,7 +398,9 @@ const FlowStepRecord& CoupledFlight::step() {
     part_ = committed;
     q_ = q0;
     aero_.hold(held);
+    const auto pass = Clock::now();
     b = fly_block(part_);
+    times_.flight = seconds_since(pass);
     r = flow_step(b, 0);
     r.applied = held;
     r.sub_iterations = s;
@@ -404,7 +409,6 @@ const FlowStepRecord& CoupledFlight::step() {
     held.force_world_N += settings_.relaxation * (r.loads.force_world_N - held.force_world_N);
     held.torque_body_Nm += settings_.relaxation * (r.loads.torque_body_Nm - held.torque_body_Nm);
   }
-  times_.flight = 0.0;
   commit(b, r);
   return records_.back();
 }

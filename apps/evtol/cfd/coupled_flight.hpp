@@ -132,7 +132,9 @@ class CoupledFlight {
     std::vector<CoupledRow> rows;
     rigid::State start, end;
     std::array<double, 8> angle_start{}, angle_end{};
-    flight::RotorSpeeds rotors;  // blades, one interval per block: the exact angle inside it
+    // A flight block of one control interval: the rotors' speeds over it give the exact angle
+    // inside it; otherwise (spin-up steps, blocks of whole intervals) only the ends are needed.
+    std::optional<flight::RotorSpeeds> rotors;
     control::PropellerSpeeds mean_omega_squared{};
   };
 

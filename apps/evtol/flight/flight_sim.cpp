@@ -121,11 +121,9 @@ void FlightStepper::advance(const AerodynamicModel& aero) {
 std::vector<FlightSample> simulate(const Airframe& airframe, const FlightSettings& settings,
                                    const AerodynamicModel& aero, TargetSchedule& schedule,
                                    const rigid::State& initial, const FlightProgress& progress) {
-  if (!(settings.interval_s > 0.0) || !(settings.end_time_s > 0.0) || settings.motor_lag_s < 0.0) {
-    throw std::invalid_argument("flight settings: the interval and end time must be positive, the lag >= 0");
-  }
+  if (!(settings.end_time_s > 0.0)) throw std::invalid_argument("flight settings: the end time must be positive");
+  FlightStepper stepper(airframe, settings, schedule, initial);  // checks the interval and the lag
   const auto steps = static_cast<long>(std::llround(settings.end_time_s / settings.interval_s));
-  FlightStepper stepper(airframe, settings, schedule, initial);
   std::vector<FlightSample> history;
   history.reserve(static_cast<std::size_t>(steps) + 1);
   for (long k = 0; k <= steps; ++k) {

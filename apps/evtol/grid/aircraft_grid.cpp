@@ -1,8 +1,8 @@
 #include "grid/aircraft_grid.hpp"
 #include "flight/message_text.hpp"
+#include "gmsh_session.hpp"
 
 #include <gmsh.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,23 +27,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 using flight::text;
-
-// The gmsh API is one process-wide state: initialise it for the build and finalise after.
-// Starting, gmsh sets the process's OpenMP thread count to its own (General.NumThreads): the
-// caller's is restored after, or a flow solved after making its grid would run on one thread.
-struct GmshSession {
-  explicit GmshSession(bool messages) : threads(omp_get_max_threads()) {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", messages ? 1 : 0);
-  }
-  ~GmshSession() {
-    gmsh::finalize();
-    omp_set_num_threads(threads);
-  }
-  int threads;
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
 
 std::string gmsh_last_error() {
   std::string error;
@@ -322,7 +305,7 @@ GridBuild build_grid(const GridLayout& g, const MeshSizes& sizes, AeroMode mode,
     if (options.progress) options.progress(line);
   };
   std::filesystem::create_directories(dir);
-  GmshSession session(options.gmsh_messages);
+  app::GmshSession session(options.gmsh_messages);
   gmsh::model::add("evtol_grid");
   GridBuild build;
   const SizeField field(g, sizes, mode);
