@@ -13,5 +13,7 @@ evtol_library(mgfv
     src/step_geometry.cpp
     src/euler_operator.cpp
     src/dual_time.cpp
+    src/lu_sgs.cpp
+    src/newton_krylov.cpp
     src/actuator_disk.cpp
   PUBLIC_LIBS Eigen3::Eigen spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)

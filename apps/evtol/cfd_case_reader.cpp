@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "inner_scheme_choice.hpp"
+
 namespace evtol::app {
 namespace {
 
@@ -29,6 +31,12 @@ CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_
   s.inner.cfl = c.number_or("cfd.inner_cfl", s.inner.cfl, pos);
   s.inner.max_iterations = whole(c, "cfd.inner_max_iterations", s.inner.max_iterations, 1);
   s.inner.relative_drop = c.number_or("cfd.inner_relative_drop", s.inner.relative_drop, Bounds::non_negative());
+  s.inner.scheme = inner_scheme(c, "cfd.inner_scheme", s.inner.scheme);
+  s.flow.flux_level = c.number_or("cfd.flux_level", s.flow.flux_level, Bounds::between(0.5, 1.0));
+  s.inner.sweep_blocks = whole(c, "cfd.inner_sweep_blocks", s.inner.sweep_blocks, 1);
+  s.inner.krylov_dimension = whole(c, "cfd.inner_krylov_dimension", s.inner.krylov_dimension, 1);
+  s.inner.krylov_tolerance =
+      c.number_or("cfd.inner_krylov_tolerance", s.inner.krylov_tolerance, Bounds{0.0, 1.0, true, "a number in (0, 1)"});
   const std::string loading = c.choice_or("cfd.disk_loading", "linear", {"uniform", "linear"});
   s.loading = loading == "uniform" ? mgfv::DiskLoading::uniform : mgfv::DiskLoading::linear;
   s.disk_thickness_m = c.number_or("cfd.disk_thickness_m", s.disk_thickness_m, pos);

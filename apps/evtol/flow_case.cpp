@@ -12,6 +12,7 @@
 
 #include "flow_tree_case.hpp"
 #include "gmsh_mesh_reader.hpp"
+#include "inner_scheme_choice.hpp"
 #include "vtu_mesh_reader.hpp"
 #include "mgfv/mesh_generators.hpp"
 
@@ -236,10 +237,16 @@ void read_solver(CaseFile& c, FlowCase& f) {
                       : mgfv::Gradient::green_gauss;
   f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix, Bounds::between(0.0, 1.0));
   f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k, Bounds::positive());
+  f.op.flux_level = c.number_or("solver.flux_level", f.op.flux_level, Bounds::between(0.5, 1.0));
   f.dual.cfl = c.number_or("solver.cfl", f.dual.cfl, Bounds::positive());
   f.dual.max_iterations = integer_or(c, "solver.max_inner", f.dual.max_iterations, 1, 100000);
   f.dual.relative_drop = c.number_or("solver.relative_drop", f.dual.relative_drop, Bounds::between(0.0, 1.0));
   f.dual.absolute_floor = c.number_or("solver.absolute_floor", f.dual.absolute_floor, Bounds::non_negative());
+  f.dual.scheme = inner_scheme(c, "solver.inner_scheme", f.dual.scheme);
+  f.dual.sweep_blocks = integer_or(c, "solver.sweep_blocks", f.dual.sweep_blocks, 1, 100000);
+  f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension, 1, 1000);
+  f.dual.krylov_tolerance =
+      c.number_or("solver.krylov_tolerance", f.dual.krylov_tolerance, Bounds{0.0, 1.0, true, "a number in (0, 1)"});
 }
 
 void read_exact(CaseFile& c, FlowCase& f) {

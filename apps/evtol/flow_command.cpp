@@ -354,10 +354,11 @@ int run_flow(const CommandOptions& options) {
   flow::FlowGrid& g = *grid;
 
   spdlog::info(
-      "{}: {} steps of dt {:g} to t = {:g}; order {}{}, {}, cfl {:g}, at most {} inner iterations, "
+      "{}: {} steps of dt {:g} to t = {:g}; order {}{}, {}, {} inner iterations at cfl {:g}, at most {}, "
       "relative drop {:g}, floor {:g}",
       f.name, steps, f.dt, f.end_time, f.op.second_order ? 2 : 1,
-      f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), g.describe(), f.dual.cfl,
+      f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), g.describe(),
+      mgfv::to_string(f.dual.scheme), f.dual.cfl,
       f.dual.max_iterations, f.dual.relative_drop, f.dual.absolute_floor);
 
   // The initial state at the cell centroids.

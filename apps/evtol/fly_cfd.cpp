@@ -41,12 +41,13 @@ std::uint64_t fingerprint(const cfd::CoupledFlight& f, const flight::FlightCase&
   const cfd::CfdSettings& s = f.settings();
   const auto& g = p.settings.controller.gains;
   const std::string text = fmt::format(
-      "{}|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}",
+      "{}|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}",
       grid::to_string(f.mode()), f.cells(), f.total_steps(), f.flow_dt_s(), f.spinup_steps(), s.sub_iterations,
       s.relaxation, s.inner.cfl, s.inner.relative_drop, s.inner.absolute_floor, s.inner.max_iterations,
       s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),
       c.mass_kg, static_cast<int>(s.flow.limiter), c.target_altitude_m, g.throttle.kp, g.throttle.kd, g.aileron.kp,
-      g.aileron.kd, g.rudder.kp, g.rudder.kd, g.elevator.kp, g.elevator.kd);
+      g.aileron.kd, g.rudder.kp, g.rudder.kd, g.elevator.kp, g.elevator.kd, mgfv::to_string(s.inner.scheme),
+      s.inner.sweep_blocks, s.flow.flux_level, s.inner.krylov_dimension, s.inner.krylov_tolerance);
   return cfd::fnv1a(text);
 }
 
@@ -65,16 +66,16 @@ std::vector<flight::FlightSample> samples(const std::vector<cfd::CoupledRow>& ro
 void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wall, const std::filesystem::path& path) {
   fmt::memory_buffer b;
   fmt::format_to(std::back_inserter(b),
-                 "step,t_end_s,released,inner_iterations,first_residual,final_residual,inner_stop,sub_iterations,"
+                 "step,t_end_s,released,inner_iterations,residual_evaluations,first_residual,final_residual,inner_stop,sub_iterations,"
                  "load_change,wall_force_x_N,wall_force_y_N,wall_force_z_N,wall_torque_x_Nm,wall_torque_y_Nm,"
                  "wall_torque_z_Nm,ground_footprint_m,max_ground_wind_mps,wall_time_s\n");
   const auto& recs = f.records();
   for (std::size_t n = 0; n < recs.size(); ++n) {
     const cfd::FlowStepRecord& r = recs[n];
     const double t = (static_cast<double>(n + 1) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
-    fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{:.6e},{:.6e},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
-                   n + 1, t, static_cast<long>(n) >= f.spinup_steps() ? 1 : 0, r.inner_iterations, r.first_residual,
-                   r.final_residual, mgfv::to_string(static_cast<mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
+    fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{},{:.6e},{:.6e},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
+                   n + 1, t, static_cast<long>(n) >= f.spinup_steps() ? 1 : 0, r.inner_iterations,
+                   r.residual_evaluations, r.first_residual, r.final_residual, mgfv::to_string(static_cast<mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
                    r.load_change, r.loads.force_world_N.x(), r.loads.force_world_N.y(), r.loads.force_world_N.z(),
                    r.loads.torque_body_Nm.x(), r.loads.torque_body_Nm.y(), r.loads.torque_body_Nm.z(), r.footprint_m,
                    r.max_ground_wind_mps, n < wall.size() ? wall[n] : 0.0);
@@ -132,11 +133,12 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   const double simulated = static_cast<double>(f.steps_done()) * f.flow_dt_s();
   j.key("simulated_s").value(simulated);
   j.key("wall_time_s_per_simulated_s").value(simulated > 0.0 ? run.wall_time_s / simulated : 0.0);
-  long long iterations = 0;
+  long long iterations = 0, evaluations = 0;
   int max_iterations = 0, capped = 0;
   double worst_drop = 0.0;
   for (const cfd::FlowStepRecord& r : f.records()) {
     iterations += r.inner_iterations;
+    evaluations += r.residual_evaluations;
     max_iterations = std::max(max_iterations, r.inner_iterations);
     capped += r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap) ? 1 : 0;
     if (r.first_residual > 0.0) worst_drop = std::max(worst_drop, r.final_residual / r.first_residual);
@@ -145,6 +147,8 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("inner").begin_object();
   j.key("mean_iterations").value(static_cast<double>(iterations) / steps);
   j.key("max_iterations").value(max_iterations);
+  j.key("scheme").value(mgfv::to_string(f.settings().inner.scheme));
+  j.key("mean_residual_evaluations").value(static_cast<double>(evaluations) / steps);
   j.key("steps_at_iteration_cap").value(capped);
   j.key("worst_residual_drop").value(worst_drop);
   j.end_object();

@@ -1,6 +1,10 @@
 #include "mgfv/dual_time.hpp"
 
 #include <cmath>
+#include <stdexcept>
+
+#include "mgfv/lu_sgs.hpp"
+#include "mgfv/newton_krylov.hpp"
 
 namespace mgfv {
 
@@ -13,17 +17,30 @@ const char* to_string(InnerStop stop) {
   return "?";
 }
 
+const char* to_string(InnerScheme scheme) {
+  switch (scheme) {
+    case InnerScheme::runge_kutta: return "runge-kutta";
+    case InnerScheme::lu_sgs: return "lu-sgs";
+    case InnerScheme::newton_krylov: return "newton-krylov";
+  }
+  return "?";
+}
+
 double residual_norm(const States& r) {
   return r.size() == 0 ? 0.0 : std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
 }
 
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) {
+  if (!(s.cfl > 0.0)) throw std::invalid_argument("solve_step: the pseudo Courant number must be positive");
   InnerReport report;
   States r0, r1, q1;
   std::vector<double> dtau;
   const double dt = op.dt();
+  const bool implicit = s.scheme != InnerScheme::runge_kutta;
+  LuSgs lu_sgs(implicit ? s.sweep_blocks : 1);
   for (int it = 0; it < s.max_iterations; ++it) {
     op.residual(q, r0);
+    ++report.residual_evaluations;
     const double norm = residual_norm(r0);
     if (it == 0) report.first_residual = norm;
     report.final_residual = norm;
@@ -35,6 +52,19 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
       report.stop = InnerStop::relative_drop;
       return report;
     }
+    if (s.scheme == InnerScheme::newton_krylov) {
+      const KrylovReport k = newton_krylov_update(op, q, r0, s.cfl, s.krylov_dimension, s.krylov_tolerance, lu_sgs, q1);
+      report.residual_evaluations += k.products;
+      q += q1;
+      report.iterations = it + 1;
+      continue;
+    }
+    if (implicit) {
+      lu_sgs.update(op, q, r0, s.cfl, q1);
+      q += q1;
+      report.iterations = it + 1;
+      continue;
+    }
     op.pseudo_time_steps(q, s.cfl, dtau);
     q1 = q;
     for (Eigen::Index c = 0; c < q.cols(); ++c) {
@@ -42,6 +72,7 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
       q1.col(c) -= lambda / (1.0 + lambda) * r0.col(c);
     }
     op.residual(q1, r1);
+    ++report.residual_evaluations;
     for (Eigen::Index c = 0; c < q.cols(); ++c) {
       const double lambda = dtau[c] / dt;
       q.col(c) -= 0.5 * lambda / (1.0 + lambda) * (r0.col(c) + r1.col(c));
@@ -49,6 +80,7 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
     report.iterations = it + 1;
   }
   op.residual(q, r0);
+  ++report.residual_evaluations;
   report.final_residual = residual_norm(r0);
   report.stop = report.final_residual <= s.absolute_floor ? InnerStop::absolute_floor : InnerStop::iteration_cap;
   return report;

@@ -30,6 +30,9 @@ EulerOperator::EulerOperator(SolverTopology topology, std::vector<BoundaryCondit
       throw std::invalid_argument(fmt::format("boundary face {} has tag {}, which has no boundary condition", f, tag));
     }
   }
+  if (!(settings_.flux_level >= 0.5 && settings_.flux_level <= 1.0)) {
+    throw std::invalid_argument(fmt::format("EulerOperator: the flux level {} is not in [0.5, 1]", settings_.flux_level));
+  }
   if (topology_.cell_face_offset.size() != static_cast<std::size_t>(topology_.cells) + 1) {
     throw std::invalid_argument("EulerOperator: the topology has no cell-to-face lists");
   }
@@ -161,19 +164,19 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   }
 }
 
-void EulerOperator::half_level_primitives(const States& q) {
+void EulerOperator::flux_level_primitives(const States& q) {
   const std::int32_t n = topology_.cells;
   w_.resize(5, n);
   std::int32_t bad = std::numeric_limits<std::int32_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::int32_t c = 0; c < n; ++c) {
-    const Conserved mid = 0.5 * (q_old_.col(c) + q.col(c));
+    const Conserved mid = flux_level_state(q, c);
     const Primitive p = settings_.gas.primitive(mid);
     if (!(p.rho > 0.0) || !(p.p > 0.0) || !std::isfinite(p.u.squaredNorm())) bad = std::min(bad, c);
     w_.col(c) << p.rho, p.u, p.p;
   }
   if (bad != std::numeric_limits<std::int32_t>::max()) {
-    throw FlowError(bad, geometry_.cell_centre.col(bad), 0.5 * (q_old_.col(bad) + q.col(bad)));
+    throw FlowError(bad, geometry_.cell_centre.col(bad), flux_level_state(q, bad));
   }
 }
 
@@ -325,7 +328,7 @@ void EulerOperator::residual(const States& q, States& r) {
     throw std::logic_error("EulerOperator::residual: the topology has interface faces but no coupling faces were set "
                            "for this step (set_coupling_faces after begin_step)");
   }
-  half_level_primitives(q);
+  flux_level_primitives(q);
   gradients_and_limiters();
   const auto& t = topology_;
   const auto& g = geometry_;
@@ -364,11 +367,11 @@ void EulerOperator::residual(const States& q, States& r) {
   fluxes_ready_ = true;
 }
 
-void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const {
+void EulerOperator::face_wave_speeds(const States& q, std::vector<double>& speed) const {
   const auto& t = topology_;
-  const std::int32_t n = t.cells, nf = t.faces();
-  const auto prim = [&](std::int32_t c) { return settings_.gas.primitive(0.5 * (q_old_.col(c) + q.col(c))); };
-  std::vector<double> speed(static_cast<std::size_t>(nf), 0.0);
+  const std::int32_t nf = t.faces();
+  const auto prim = [&](std::int32_t c) { return settings_.gas.primitive(flux_level_state(q, c)); };
+  speed.assign(static_cast<std::size_t>(nf), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int32_t f = 0; f < nf; ++f) {
     if (area_[f] == 0.0) continue;
@@ -376,6 +379,13 @@ void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<d
     const Primitive wo = prim(o);
     speed[f] = max_wave_speed(settings_.gas, wo, nb >= 0 ? prim(nb) : wo, unit_.col(f), vgn_[f]) * area_[f];
   }
+}
+
+void EulerOperator::pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const {
+  const auto& t = topology_;
+  const std::int32_t n = t.cells;
+  std::vector<double> speed;
+  face_wave_speeds(q, speed);
   dtau.resize(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {

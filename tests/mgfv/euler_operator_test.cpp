@@ -1,6 +1,6 @@
 // The MGFV operator and dual time stepping by exactness and conservation identities, on meshes
 // built in code: a uniform flow stays uniform on a deforming, rotating grid; in a closed box
-// the totals change only by the remaining inner residual.
+// the totals change only by the remaining inner residual (with either inner scheme).
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -47,7 +47,8 @@ Eigen::Matrix3Xd moved(const Eigen::Matrix3Xd& x0, double t) {
 TEST_CASE("a uniform flow stays uniform to round-off on a deforming, rotating tetrahedral grid",
           "[mgfv][operator][gcl]") {
   const bool second_order = GENERATE(false, true);
-  CAPTURE(second_order);
+  const auto scheme = GENERATE(mgfv::InnerScheme::runge_kutta, mgfv::InnerScheme::lu_sgs);
+  CAPTURE(second_order, mgfv::to_string(scheme));
   mgfv::Mesh mesh = mgfv::box_tetrahedra(4, 4, 4);
   mgfv::jitter(mesh, 0.2, 3);
   const mgfv::IdealGas gas{};
@@ -65,6 +66,8 @@ TEST_CASE("a uniform flow stays uniform to round-off on a deforming, rotating te
   inner.max_iterations = 3;
   inner.absolute_floor = 0.0;  // iterate anyway: any geometric error would move q
   inner.relative_drop = 0.0;
+  inner.scheme = scheme;
+  if (scheme == mgfv::InnerScheme::lu_sgs) inner.cfl = 1e6;
   const double dt = 0.05;
   for (int step = 0; step < 50; ++step) {
     op.begin_step(moved(x0, step * dt), moved(x0, (step + 1) * dt), dt, q);
@@ -76,6 +79,8 @@ TEST_CASE("a uniform flow stays uniform to round-off on a deforming, rotating te
 }
 
 TEST_CASE("in a closed box the totals change only by the remaining inner residual", "[mgfv][operator][conservation]") {
+  const auto scheme = GENERATE(mgfv::InnerScheme::runge_kutta, mgfv::InnerScheme::lu_sgs);
+  CAPTURE(mgfv::to_string(scheme));
   mgfv::Mesh mesh = mgfv::box_mixed(5, 4, 4);
   mgfv::jitter(mesh, 0.2, 5);
   const mgfv::IdealGas gas{};
@@ -96,6 +101,7 @@ TEST_CASE("in a closed box the totals change only by the remaining inner residua
   }
   mgfv::DualTimeSettings inner;
   inner.max_iterations = 4;  // deliberately unconverged: the identity must hold anyway
+  inner.scheme = scheme;
   double worst_mass = 0.0, worst_energy = 0.0;
   for (int step = 0; step < 20; ++step) {
     op.begin_step(x, x, 0.01, q);

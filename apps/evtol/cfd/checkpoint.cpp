@@ -13,7 +13,7 @@ namespace evtol::cfd {
 namespace {
 
 constexpr char kMagic[8] = {'E', 'V', 'T', 'O', 'L', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: records hold the residual evaluations
 
 class Writer {
  public:
@@ -57,6 +57,7 @@ void put_record(Writer& w, const FlowStepRecord& r) {
   w.put(r.footprint_m);
   w.put(r.max_ground_wind_mps);
   w.put(static_cast<std::int32_t>(r.inner_iterations));
+  w.put(static_cast<std::int32_t>(r.residual_evaluations));
   w.put(r.first_residual);
   w.put(r.final_residual);
   w.put(static_cast<std::int32_t>(r.inner_stop));
@@ -73,6 +74,7 @@ FlowStepRecord get_record(Reader& rd) {
   r.footprint_m = rd.get<double>();
   r.max_ground_wind_mps = rd.get<double>();
   r.inner_iterations = rd.get<std::int32_t>();
+  r.residual_evaluations = rd.get<std::int32_t>();
   r.first_residual = rd.get<double>();
   r.final_residual = rd.get<double>();
   r.inner_stop = rd.get<std::int32_t>();

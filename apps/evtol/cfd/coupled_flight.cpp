@@ -330,6 +330,7 @@ FlowStepRecord CoupledFlight::flow_step(const Block& b, int sub) {
   r.footprint_m = fp.distance * length;
   r.max_ground_wind_mps = fp.max_speed * settings_.units.speed_mps;
   r.inner_iterations = inner.iterations;
+  r.residual_evaluations = inner.residual_evaluations;
   r.first_residual = inner.first_residual;
   r.final_residual = inner.final_residual;
   r.inner_stop = static_cast<int>(inner.stop);

@@ -46,6 +46,7 @@ struct FlowStepRecord {
   double footprint_m = 0.0;       // ground_footprint.hpp, at the step's end
   double max_ground_wind_mps = 0.0;
   int inner_iterations = 0;       // of the last sub-iteration
+  int residual_evaluations = 0;   // ... and their cost (mgfv::InnerReport)
   double first_residual = 0.0, final_residual = 0.0;
   int inner_stop = 0;             // mgfv::InnerStop
   int sub_iterations = 1;

@@ -1,21 +1,35 @@
 #pragma once
 // Dual time stepping (the integrator): the implicit MGFV equation R(q^{n+1}) = 0 of one
-// physical step is solved by marching dq/dτ = -R(q)/Δt to a pseudo-steady state with a
-// two-stage Runge–Kutta scheme (Heun) and a local pseudo time step. Because R holds q itself
-// (the V^{n+1} q term), each stage is divided by (1 + Δτ/Δt), its point-implicit treatment, so
-// the march stays stable when Δτ approaches Δt. The loop stops on a relative residual drop, an
-// absolute residual floor (a uniform flow starts at round-off) or an iteration cap.
+// physical step is solved by marching dq/dτ = -R(q)/Δt to a pseudo-steady state with a local
+// pseudo time step, by one of two schemes:
+// - runge_kutta (the paper's): a two-stage Runge–Kutta scheme (Heun). Because R holds q itself
+//   (the V^{n+1} q term), each stage is divided by (1 + Δτ/Δt), its point-implicit treatment,
+//   so the march stays stable when Δτ approaches Δt; the pseudo Courant number stays below ~3.
+// - lu_sgs: one implicit LU-SGS update per iteration (lu_sgs.hpp), stable at any pseudo Courant
+//   number; an iteration costs one residual instead of two, plus two sweeps.
+// - newton_krylov: one inexact Newton update per iteration, GMRES preconditioned by LU-SGS
+//   (newton_krylov.hpp); an iteration costs one residual per Krylov product, and converges
+//   where the acoustic Courant number of the physical step is large.
+// All solve the same equation R = 0, so a converged step is the same whichever ran. The loop
+// stops on a relative residual drop, an absolute residual floor (a uniform flow starts at
+// round-off) or an iteration cap.
 #include <string>
 
 #include "mgfv/euler_operator.hpp"
 
 namespace mgfv {
 
+enum class InnerScheme { runge_kutta, lu_sgs, newton_krylov };
+
 struct DualTimeSettings {
   double cfl = 2.0;               // pseudo-time Courant number
   int max_iterations = 50;        // cap per physical step
   double relative_drop = 1e-3;    // stop once |R| <= relative_drop * |R| of the first iteration
   double absolute_floor = 1e-13;  // or |R| <= this
+  InnerScheme scheme = InnerScheme::runge_kutta;
+  int sweep_blocks = 16;          // lu_sgs, newton_krylov: contiguous cell ranges that sweep in parallel
+  int krylov_dimension = 20;      // newton_krylov: the most Jacobian products per iteration
+  double krylov_tolerance = 0.1;  // newton_krylov: the linear residual's drop that ends them
 };
 
 enum class InnerStop { relative_drop, absolute_floor, iteration_cap };
@@ -24,10 +38,13 @@ struct InnerReport {
   int iterations = 0;
   double first_residual = 0.0;  // RMS over cells and components of R at the start
   double final_residual = 0.0;  // ... after the last iteration
+  int residual_evaluations = 0; // the cost: Runge-Kutta 2 per iteration, LU-SGS 1, Newton-Krylov 1 + products
   InnerStop stop = InnerStop::iteration_cap;
 };
 
 [[nodiscard]] const char* to_string(InnerStop stop);
+[[nodiscard]] const char* to_string(InnerScheme scheme);  // "runge-kutta", "lu-sgs", "newton-krylov"
+
 
 /// RMS of R over cells and components.
 [[nodiscard]] double residual_norm(const States& r);

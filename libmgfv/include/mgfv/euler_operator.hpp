@@ -3,7 +3,8 @@
 // For one physical step t^n -> t^{n+1} of a moving grid, with q^n given, the residual of a
 // trial q = q^{n+1} is, per cell,
 //   R(q) = [ V^{n+1} q - V^n q^n + Δt Σ_f |S̄_f| F̂(q_L, q_R; n̂_f, v_gn,f) ] / V^{n+1} - Δt s
-// with the fluxes evaluated at the half level q^{n+1/2} = (q^n + q)/2 (Crank–Nicolson-like),
+// with the fluxes evaluated at the half level q^{n+1/2} = (q^n + q)/2 (Crank–Nicolson-like,
+// the paper's; OperatorSettings::flux_level moves it towards q^{n+1}, see there),
 // n̂ = S̄/|S̄|, v_gn = V_swept / (Δt |S̄|), F̂ Roe's flux in the moving frame, and s a volume
 // source per unit volume and time (actuator disks). A uniform flow gives R = 0 to round-off on
 // any grid motion, because the swept volumes of each cell add up to V^{n+1} - V^n.
@@ -57,6 +58,13 @@ struct OperatorSettings {
   Gradient gradient = Gradient::green_gauss;
   Limiter limiter = Limiter::van_leer_recast;    // for second_order
   double venkatakrishnan_k = 5.0;                // eps^2 = (K dx)^3
+  // θ in [0.5, 1]: the fluxes are evaluated at q^n + θ (q - q^n). 0.5 is the paper's half level,
+  // second order in time but undamped where the acoustic Courant number is large (a mode that
+  // the step cannot resolve flips its sign from step to step and keeps its size); 1 is backward
+  // Euler, first order and damping every such mode. Values a little above 0.5 damp them at a
+  // first-order error of (θ - 1/2) Δt. The grid's geometry stays at the half level, so the
+  // geometric conservation law (uniform flow stays uniform) holds for every θ.
+  double flux_level = 0.5;
 };
 
 /// The sub-faces of sliding interfaces for one step (libsliding computes them). Each joins a
@@ -101,6 +109,18 @@ class EulerOperator {
   /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
   void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
 
+  /// Per face, the largest wave speed relative to the moving face times the face's area,
+  /// (|θ - v_gn| + c)|S̄|, at the half level of q (first-order cell states); 0 on faces that
+  /// take no part (interface faces). The spectral radius of the face's flux Jacobian, which
+  /// pseudo_time_steps and the implicit inner iterations (lu_sgs.hpp) build on.
+  void face_wave_speeds(const States& q, std::vector<double>& speed) const;
+
+  /// Per face, |S̄| (0 where the face takes no part), the unit normal out of the owner and the
+  /// normal grid speed, fixed over the step (after begin_step / set_coupling_faces).
+  [[nodiscard]] const std::vector<double>& face_areas() const { return area_; }
+  [[nodiscard]] const Eigen::Matrix3Xd& face_normals() const { return unit_; }
+  [[nodiscard]] const std::vector<double>& face_grid_speeds() const { return vgn_; }
+
   /// What the fluid exerts on the faces of a boundary tag over the step, from the fluxes of the
   /// last residual() (the fluxes the update uses, so the balance closes): the force and its
   /// moment about `centre` (the momentum flux through the faces per unit time, along the
@@ -115,6 +135,11 @@ class EulerOperator {
 
   /// The step geometry; after set_coupling_faces its face arrays include the coupling faces.
   [[nodiscard]] const StepGeometry& geometry() const { return geometry_; }
+  /// q^n + θ (q - q^n) of a cell: the state the fluxes are evaluated at (θ = settings().flux_level).
+  [[nodiscard]] Conserved flux_level_state(const States& q, std::int32_t cell) const {
+    if (settings_.flux_level == 0.5) return 0.5 * (q_old_.col(cell) + q.col(cell));
+    return q_old_.col(cell) + settings_.flux_level * (q.col(cell) - q_old_.col(cell));
+  }
   /// Faces of the topology itself, without coupling faces (these come after them).
   [[nodiscard]] std::int32_t own_faces() const { return own_faces_; }
   [[nodiscard]] const SolverTopology& topology() const { return topology_; }
@@ -126,7 +151,7 @@ class EulerOperator {
 
  private:
   void drop_coupling_faces();
-  void half_level_primitives(const States& q);
+  void flux_level_primitives(const States& q);
   void gradients_and_limiters();
   void green_gauss_gradients();
   void least_squares_gradients();
@@ -148,7 +173,7 @@ class EulerOperator {
   // Per face, fixed over the step: |S̄|, its unit normal and the normal grid speed.
   std::vector<double> area_, vgn_;
   Eigen::Matrix3Xd unit_;
-  // Work arrays at the half level: primitives (rho, u, v, w, p), their gradients and limiters;
+  // Work arrays at the flux level: primitives (rho, u, v, w, p), their gradients and limiters;
   // per face, the values gathered by the cells (face state for Green–Gauss, then fluxes).
   Eigen::Matrix<double, 5, Eigen::Dynamic> w_;
   Eigen::Matrix<double, 5, Eigen::Dynamic> face_work_;
