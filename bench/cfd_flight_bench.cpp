@@ -4,7 +4,8 @@
 // fluxes, gradients and the interfaces' exchange, the wall loads and footprint, a checkpoint).
 // The default case (examples/takeoff_yaw/alt12.toml) with its [cfd] settings; the spin-up is
 // cut to two flow steps so that the steps timed are flight steps.
-// Usage: bench_cfd_flight GRID_DIR disk|blades [flight steps, default 8]
+// Usage: bench_cfd_flight GRID_DIR disk|blades [flight steps, default 8] [KEY=VALUE ...]
+// (the KEY=VALUE overrides as `evtol fly --set`, e.g. cfd.inner_scheme=runge-kutta)
 // (GRID_DIR: the `grid` folder that `evtol mesh --aero MODE` wrote for the default case).
 #include <omp.h>
 
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "case_file.hpp"
 #include "cfd/aircraft_tree.hpp"
@@ -31,7 +33,7 @@ double since(std::chrono::steady_clock::time_point t) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_cfd_flight GRID_DIR disk|blades [flight steps]\n");
+    std::fprintf(stderr, "usage: bench_cfd_flight GRID_DIR disk|blades [flight steps] [KEY=VALUE ...]\n");
     return 2;
   }
   namespace grid = evtol::grid;
@@ -43,6 +45,9 @@ int main(int argc, char** argv) {
   }
   const int steps = argc > 3 ? std::max(1, std::atoi(argv[3])) : 8;
   evtol::app::CaseFile file = evtol::app::CaseFile::from_file(EVTOL_EXAMPLES_DIR "/takeoff_yaw/alt12.toml");
+  std::vector<std::string> overrides;
+  for (int i = 4; i < argc; ++i) overrides.emplace_back(argv[i]);
+  file.apply_overrides(overrides);
   const evtol::app::MeshCase m = evtol::app::read_mesh_case(file);
   const evtol::flight::PreparedFlight prepared = evtol::flight::prepare(m.flight);
   const evtol::flight::AircraftMassModel mass = evtol::flight::mass_model(m.flight.geometry, m.flight.mass_kg);

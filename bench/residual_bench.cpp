@@ -1,7 +1,8 @@
 // libmgfv residual benchmark: one residual evaluation of the MGFV operator (second order, van
 // Leer recast, Roe) on a jittered tetrahedral box of about a million cells, on 1 and 2 threads;
-// also one dual-time inner iteration (two residuals and the pseudo time steps), and the bytes
-// per cell that the operator and the two state arrays hold.
+// also one dual-time inner iteration of each scheme (Runge-Kutta: two residuals and the pseudo
+// time steps; LU-SGS: one residual and its update, 16 sweep blocks), and the bytes per cell that
+// the operator and the two state arrays hold (LU-SGS adds its own, printed apart).
 // Usage: bench_residual [cells per edge of the cube box, default 55 -> 998 250 tetrahedra] [repetitions]
 #include <omp.h>
 
@@ -12,6 +13,7 @@
 
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
+#include "mgfv/lu_sgs.hpp"
 #include "mgfv/mesh_generators.hpp"
 #include "mgfv/renumbering.hpp"
 
@@ -50,7 +52,9 @@ int main(int argc, char** argv) {
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     op.residual(q, r);  // warm up
-    double best = 1e30, best_inner = 1e30;
+    double best = 1e30, best_inner = 1e30, best_lu = 1e30;
+    mgfv::LuSgs lu_sgs(16);
+    mgfv::States dq;
     for (int k = 0; k < reps; ++k) {
       t0 = now();
       op.residual(q, r);
@@ -60,12 +64,21 @@ int main(int argc, char** argv) {
       op.residual(q, r);
       op.residual(q, r);
       best_inner = std::min(best_inner, now() - t0);
+      t0 = now();
+      op.residual(q, r);
+      lu_sgs.update(op, q, r, 1000.0, dq);
+      best_lu = std::min(best_lu, now() - t0);
     }
-    std::printf("%d thread(s): residual %.3f us/cell (%.3f s); inner iteration %.3f us/cell\n", threads,
-                1e6 * best / cells, best, 1e6 * best_inner / cells);
+    std::printf("%d thread(s): residual %.3f us/cell (%.3f s); inner iteration %.3f us/cell (Runge-Kutta), "
+                "%.3f us/cell (LU-SGS)\n",
+                threads, 1e6 * best / cells, best, 1e6 * best_inner / cells, 1e6 * best_lu / cells);
   }
   const double bytes = static_cast<double>(op.bytes() + 2 * q.size() * sizeof(double));
   std::printf("solver state: %.0f bytes/cell (operator: mesh topology, step geometry, work arrays; plus q and R)\n",
               bytes / cells);
+  // LU-SGS: per face the wave speed, per cell the diagonal, the pseudo term and the state at the
+  // flux level (5), plus Δq (5).
+  const double lu_bytes = static_cast<double>(mesh.num_faces()) * sizeof(double) / cells + 12.0 * sizeof(double);
+  std::printf("LU-SGS adds %.0f bytes/cell\n", lu_bytes);
   return 0;
 }

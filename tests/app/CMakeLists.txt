@@ -65,6 +65,12 @@ set_tests_properties("cli: fly --aero disk refuses a checkpoint of another run" 
 evtol_cli_test("fly --aero disk refuses sub-iterations below zero" CODE 2 OUT ${_work}/fly-disk-bad
                REGEX "cfd\\.sub_iterations"
                ARGS fly --aero disk --set cfd.sub_iterations=0 --out ${_work}/fly-disk-bad)
+evtol_cli_test("fly --aero disk refuses an inner scheme it does not have" CODE 2 OUT ${_work}/fly-disk-bad-scheme
+               REGEX "cfd\\.inner_scheme.*runge-kutta.*lu-sgs.*newton-krylov"
+               ARGS fly --aero disk --set cfd.inner_scheme=multigrid --out ${_work}/fly-disk-bad-scheme)
+evtol_cli_test("fly --aero disk refuses a flux level below one half" CODE 2 OUT ${_work}/fly-disk-bad-level
+               REGEX "cfd\\.flux_level"
+               ARGS fly --aero disk --set cfd.flux_level=0.4 --out ${_work}/fly-disk-bad-level)
 evtol_cli_test("tune writes the Fig. 6 comparison" CODE 0 OUT ${_work}/tune6 FILES fig6_model_vs_flight.png
                ARGS tune --out ${_work}/tune6)
 evtol_cli_test("fly writes history, summary and figures" CODE 0 OUT ${_work}/fly
@@ -88,7 +94,8 @@ evtol_cli_test("fly warns about a yaw target it cannot reach in time" CODE 0 OUT
                REGEX "warning.*needs [0-9.]+ s to reach"
                ARGS fly --set flight.end_time_s=2.9 --out ${_work}/fly-warn)
 
-# A diverging CFD flight (a 2 ms flow step is too long for the tiny grid's inner loop: README)
+# A diverging CFD flight (a 2 ms flow step with the paper's half-level fluxes and Runge-Kutta inner
+# loop: the undamped acoustic modes grow at the arms between the rotors, README)
 # stops as libmgfv reports it, names the domain, the position in metres and the last good
 # checkpoint, exits 1 and keeps what it flew (summary.json status "diverged").
 set(_fly_diverged ${_work}/fly-diverged)
@@ -96,7 +103,9 @@ add_test(NAME "cli: fly --aero disk diverged run, clean" COMMAND ${CMAKE_COMMAND
          ${_fly_diverged}.checkpoints)
 evtol_cli_test("fly --aero disk diverged run names the cell and the last good checkpoint" CODE 1
                REGEX "diverged: flow step [0-9]+ .*unphysical flow state in cell .*domain '[a-z0-9]+'.* m\\); last good checkpoint: .*step_000000[0-9]0\\.ckpt"
-               ARGS fly --aero disk --set cfd.courant=0.5 --set cfd.spinup_s=0.03 --set flight.end_time_s=0.1
+               ARGS fly --aero disk --set cfd.courant=0.5 --set cfd.flux_level=0.5 --set cfd.inner_scheme=runge-kutta
+                    --set cfd.inner_cfl=3 --set cfd.inner_max_iterations=30 --set cfd.spinup_s=0.03
+                    --set flight.end_time_s=0.1
                     --set cfd.checkpoint_every=10 --out ${_fly_diverged})
 add_test(NAME "cli: fly --aero disk diverged run keeps its summary" COMMAND ${CMAKE_COMMAND}
          -DFILE=${_fly_diverged}/summary.json -DPATTERN=status.:.\"diverged -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)

@@ -42,8 +42,8 @@ struct Setup {
   }
 };
 
-// Disk mode with four flow steps of 0.5 ms per control interval (the inner loop then drops the
-// residual about twentyfold in its 30 iterations on the tiny grid) and a short spin-up.
+// Disk mode with four flow steps of 0.5 ms per control interval (so that checkpoints fall inside
+// an interval; the case's default is one 2 ms step per interval) and a short spin-up.
 cfd::CfdSettings disk_settings() {
   cfd::CfdSettings s;
   s.courant = 0.125;

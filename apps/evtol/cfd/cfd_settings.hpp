@@ -28,12 +28,12 @@ struct CfdSettings {
   // Physical time step. disk: the convective Courant number 2 v_h dt / h of the hover wake
   // (v_h from momentum theory for one rotor carrying an eighth of the weight, h the cube root
   // of the disk cells' mean volume), rounded down to whole control intervals, or, below one
-  // interval, the interval split into whole flow steps. On the tiny grid the inner loop's 30
-  // iterations drop the residual twentyfold at 0.125 (0.5 ms), but only by half at 0.5 (2 ms),
-  // where the flow diverges at the arms between the rotors once the wake has formed.
+  // interval, the interval split into whole flow steps. 0.5 is 2 ms on the tiny grid: with the
+  // flux level and inner loop below, the flight and the wall loads stay within 2 % of a run at
+  // 0.5 ms (README, "Where it stands").
   // blades: the largest turn of a rotor per step at the top speed limit, the control interval
   // split into whole flow steps.
-  double courant = 0.125;
+  double courant = 0.5;
   double rotor_turn_deg = 10.0;
   // The start: still air, the aircraft held while the rotors spin up from rest to the hover
   // speed over spinup_s (w = w0 (3 s^2 - 2 s^3), s = t / spinup_s, so thrust and its rate
@@ -44,8 +44,19 @@ struct CfdSettings {
   // step repeated from the committed state at t^n with relaxed loads.
   int sub_iterations = 1;
   double relaxation = 0.5;
-  mgfv::DualTimeSettings inner{3.0, 30, 1e-2, 1e-13};
-  mgfv::OperatorSettings flow{};
+  // The inner loop: implicit LU-SGS at a pseudo Courant number of 1000 (nearly a Newton step;
+  // 10 or less lets the error of the last step linger), 45 iterations at most. The paper's
+  // Runge-Kutta march needs steps four times shorter for the same drop.
+  mgfv::DualTimeSettings inner{1000.0, 45, 1e-2, 1e-13, mgfv::InnerScheme::lu_sgs};
+  // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
+  // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
+  // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors
+  // (0.55 still does, slowly); at 0.5 ms θ = 0.6 changes the wall loads by under 1 %.
+  mgfv::OperatorSettings flow = [] {
+    mgfv::OperatorSettings s;
+    s.flux_level = 0.6;
+    return s;
+  }();
   // Actuator disks (disk mode): one per rotor, radius = the rotor's, this thick along its axis.
   mgfv::DiskLoading loading = mgfv::DiskLoading::linear;
   double disk_thickness_m = 0.2;
