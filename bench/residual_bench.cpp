@@ -49,12 +49,12 @@ int main(int argc, char** argv) {
   std::printf("mesh: %d x %d x %d box of tetrahedra, %.0f cells, %d faces; generation, jitter, renumbering %.1f s "
               "(bandwidth %d -> %d)\n",
               n, n, n, cells, mesh.num_faces(), t_mesh, renumbering.bandwidth_before, renumbering.bandwidth_after);
+  mgfv::LuSgs lu_sgs(16);
+  mgfv::States dq;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     op.residual(q, r);  // warm up
     double best = 1e30, best_inner = 1e30, best_lu = 1e30;
-    mgfv::LuSgs lu_sgs(16);
-    mgfv::States dq;
     for (int k = 0; k < reps; ++k) {
       t0 = now();
       op.residual(q, r);
@@ -76,9 +76,7 @@ int main(int argc, char** argv) {
   const double bytes = static_cast<double>(op.bytes() + 2 * q.size() * sizeof(double));
   std::printf("solver state: %.0f bytes/cell (operator: mesh topology, step geometry, work arrays; plus q and R)\n",
               bytes / cells);
-  // LU-SGS: per face the wave speed, per cell the diagonal, the pseudo term and the state at the
-  // flux level (5), plus Δq (5).
-  const double lu_bytes = static_cast<double>(mesh.num_faces()) * sizeof(double) / cells + 12.0 * sizeof(double);
-  std::printf("LU-SGS adds %.0f bytes/cell\n", lu_bytes);
+  const double lu_bytes = static_cast<double>(lu_sgs.bytes() + dq.size() * sizeof(double));
+  std::printf("LU-SGS adds %.0f bytes/cell (its factorisation and the update)\n", lu_bytes / cells);
   return 0;
 }

@@ -30,14 +30,34 @@ double residual_norm(const States& r) {
   return r.size() == 0 ? 0.0 : std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
 }
 
+namespace {
+
+// One two-stage Runge–Kutta iteration from q with its residual r0, in place: the stages'
+// point-implicit factor λ/(1 + λ), λ = Δτ/Δt.
+void runge_kutta_update(EulerOperator& op, States& q, const States& r0, double cfl, std::vector<double>& dtau,
+                        States& q1, States& r1) {
+  const double dt = op.dt();
+  op.pseudo_time_steps(q, cfl, dtau);
+  q1 = q;
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const double lambda = dtau[c] / dt;
+    q1.col(c) -= lambda / (1.0 + lambda) * r0.col(c);
+  }
+  op.residual(q1, r1);
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const double lambda = dtau[c] / dt;
+    q.col(c) -= 0.5 * lambda / (1.0 + lambda) * (r0.col(c) + r1.col(c));
+  }
+}
+
+}  // namespace
+
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) {
   if (!(s.cfl > 0.0)) throw std::invalid_argument("solve_step: the pseudo Courant number must be positive");
   InnerReport report;
   States r0, r1, q1;
   std::vector<double> dtau;
-  const double dt = op.dt();
-  const bool implicit = s.scheme != InnerScheme::runge_kutta;
-  LuSgs lu_sgs(implicit ? s.sweep_blocks : 1);
+  LuSgs lu_sgs(s.scheme == InnerScheme::runge_kutta ? 1 : s.sweep_blocks);
   for (int it = 0; it < s.max_iterations; ++it) {
     op.residual(q, r0);
     ++report.residual_evaluations;
@@ -52,30 +72,20 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
       report.stop = InnerStop::relative_drop;
       return report;
     }
-    if (s.scheme == InnerScheme::newton_krylov) {
-      const KrylovReport k = newton_krylov_update(op, q, r0, s.cfl, s.krylov_dimension, s.krylov_tolerance, lu_sgs, q1);
-      report.residual_evaluations += k.products;
-      q += q1;
-      report.iterations = it + 1;
-      continue;
-    }
-    if (implicit) {
-      lu_sgs.update(op, q, r0, s.cfl, q1);
-      q += q1;
-      report.iterations = it + 1;
-      continue;
-    }
-    op.pseudo_time_steps(q, s.cfl, dtau);
-    q1 = q;
-    for (Eigen::Index c = 0; c < q.cols(); ++c) {
-      const double lambda = dtau[c] / dt;
-      q1.col(c) -= lambda / (1.0 + lambda) * r0.col(c);
-    }
-    op.residual(q1, r1);
-    ++report.residual_evaluations;
-    for (Eigen::Index c = 0; c < q.cols(); ++c) {
-      const double lambda = dtau[c] / dt;
-      q.col(c) -= 0.5 * lambda / (1.0 + lambda) * (r0.col(c) + r1.col(c));
+    switch (s.scheme) {
+      case InnerScheme::runge_kutta:
+        runge_kutta_update(op, q, r0, s.cfl, dtau, q1, r1);
+        ++report.residual_evaluations;
+        break;
+      case InnerScheme::lu_sgs:
+        lu_sgs.update(op, q, r0, s.cfl, q1);
+        q += q1;
+        break;
+      case InnerScheme::newton_krylov:
+        report.residual_evaluations +=
+            newton_krylov_update(op, q, r0, s.cfl, s.krylov_dimension, s.krylov_tolerance, lu_sgs, q1).products;
+        q += q1;
+        break;
     }
     report.iterations = it + 1;
   }

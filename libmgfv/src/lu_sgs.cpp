@@ -37,7 +37,7 @@ void LuSgs::prepare(const EulerOperator& op, const States& q, double cfl) {
   const double dt = op.dt();
   const std::int32_t n = t.cells;
   op_ = &op;
-  theta_ = op.settings().flux_level;
+  const double theta = op.settings().flux_level;
   op.face_wave_speeds(q, speed_);
   level_.resize(5, n);
   diagonal_.resize(static_cast<std::size_t>(n));
@@ -49,7 +49,7 @@ void LuSgs::prepare(const EulerOperator& op, const States& q, double cfl) {
     for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) sum += speed_[t.cell_faces[k]];
     const double sigma = dt * sum / g.volume_new[c];
     pseudo_[c] = sigma / cfl;
-    diagonal_[c] = 1.0 + pseudo_[c] + 0.5 * theta_ * sigma;
+    diagonal_[c] = 1.0 + pseudo_[c] + 0.5 * theta * sigma;
   }
 }
 
@@ -61,7 +61,7 @@ void LuSgs::apply(const States& rhs, States& out) const {
   const std::vector<double>& area = op.face_areas();
   const Eigen::Matrix3Xd& unit = op.face_normals();
   const std::vector<double>& vgn = op.face_grid_speeds();
-  const double dt = op.dt(), gm1 = op.settings().gas.gamma - 1.0, theta = theta_;
+  const double dt = op.dt(), gm1 = op.settings().gas.gamma - 1.0, theta = op.settings().flux_level;
   const std::int32_t n = t.cells;
 
   // The off-diagonal term of row c for its neighbour j across face f, applied to x = Δq_j.
@@ -105,6 +105,11 @@ void LuSgs::apply(const States& rhs, States& out) const {
       out.col(c) -= sum / diagonal_[c];
     }
   }
+}
+
+std::size_t LuSgs::bytes() const {
+  return (speed_.capacity() + diagonal_.capacity() + pseudo_.capacity()) * sizeof(double) +
+         static_cast<std::size_t>(level_.size()) * sizeof(double);
 }
 
 }  // namespace mgfv

@@ -45,7 +45,6 @@ struct InnerReport {
 [[nodiscard]] const char* to_string(InnerStop stop);
 [[nodiscard]] const char* to_string(InnerScheme scheme);  // "runge-kutta", "lu-sgs", "newton-krylov"
 
-
 /// RMS of R over cells and components.
 [[nodiscard]] double residual_norm(const States& r);
 

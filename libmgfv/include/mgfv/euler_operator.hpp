@@ -135,10 +135,11 @@ class EulerOperator {
 
   /// The step geometry; after set_coupling_faces its face arrays include the coupling faces.
   [[nodiscard]] const StepGeometry& geometry() const { return geometry_; }
-  /// q^n + θ (q - q^n) of a cell: the state the fluxes are evaluated at (θ = settings().flux_level).
+  /// (1 - θ) q^n + θ q of a cell: the state the fluxes are evaluated at (θ = settings().flux_level;
+  /// at 1/2 this is (q^n + q)/2 to the bit, since halving is exact).
   [[nodiscard]] Conserved flux_level_state(const States& q, std::int32_t cell) const {
-    if (settings_.flux_level == 0.5) return 0.5 * (q_old_.col(cell) + q.col(cell));
-    return q_old_.col(cell) + settings_.flux_level * (q.col(cell) - q_old_.col(cell));
+    const double theta = settings_.flux_level;
+    return (1.0 - theta) * q_old_.col(cell) + theta * q.col(cell);
   }
   /// Faces of the topology itself, without coupling faces (these come after them).
   [[nodiscard]] std::int32_t own_faces() const { return own_faces_; }

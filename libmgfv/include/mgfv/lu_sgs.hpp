@@ -20,6 +20,7 @@
 // parallel, each ignoring its neighbours in other blocks (block Jacobi between blocks,
 // Gauss–Seidel inside). The blocks depend on the cell count and the setting only, so the
 // result is the same bit for bit on any number of threads.
+#include <cstddef>
 #include <vector>
 
 #include "mgfv/euler_operator.hpp"
@@ -41,11 +42,13 @@ class LuSgs {
   void apply(const States& rhs, States& out) const;
   /// Per cell, the pseudo-time term Δt/Δτ = (Δt / V) Σ_f λ_f |S̄_f| / cfl of the last prepare().
   [[nodiscard]] const std::vector<double>& pseudo_term() const { return pseudo_; }
+  /// Bytes held for the last prepare(): per face the wave speed, per cell the diagonal, the
+  /// pseudo term and the state at the flux level.
+  [[nodiscard]] std::size_t bytes() const;
 
  private:
   int blocks_;
   const EulerOperator* op_ = nullptr;
-  double theta_ = 0.5;
   std::vector<double> speed_, diagonal_, pseudo_;
   States level_;  // q^n + θ (q - q^n)
 };
