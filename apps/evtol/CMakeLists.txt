@@ -33,10 +33,10 @@ evtol_warnings(evtol_grid)
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
-  grid/grid_case_reader.cpp cfd_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp)
+  grid/grid_case_reader.cpp cfd_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp flow_output.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
-  PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)
 
@@ -59,7 +59,6 @@ add_executable(evtol_app
   case_layout.cpp
   flow_command.cpp
   flow_case.cpp
-  flow_output.cpp
   flow_tree_case.cpp
   flow_tree_grid.cpp
   mesh_command.cpp

@@ -7,7 +7,7 @@
 // OutputDir (flow_output.hpp).
 //
 // A flow state that turns unphysical (NaN, non-positive density or pressure) stops the run: the
-// last good state is written as the last .vtu (and cells.csv when asked), summary.json says
+// last good state is written as the last flow file (and cells.csv when asked), summary.json says
 // status "diverged" with the message, the folder is committed so that the state can be looked
 // at, and the command exits with 1 naming the cell, its position, the step and the state.
 #include <unistd.h>
@@ -328,8 +328,8 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
         i.after_parent.area, i.after_parent.swept, i.before_child.area, i.before_parent.area, i.area_child,
         i.area_parent);
   }
-  fmt::print("wrote {} (flow.pvd, {} .vtu file{}, summary.json{})\n", dir.string(), s.vtu_files,
-             s.vtu_files == 1 ? "" : "s", s.cells_csv ? ", cells.csv" : "");
+  fmt::print("wrote {} (flow.pvd, {} .{} file{}, summary.json{})\n", dir.string(), s.flow_files,
+             s.domains.empty() ? "vtu" : "vtm", s.flow_files == 1 ? "" : "s", s.cells_csv ? ", cells.csv" : "");
 }
 
 }  // namespace
@@ -460,7 +460,7 @@ int run_flow(const CommandOptions& options) {
   g.add_to(s);
   if (series->last_step() != done) series->write(out, done, t_old, g.nodes(t_old), q, gas);
   series->write_index(out);
-  s.vtu_files = series->files();
+  s.flow_files = series->files();
   s.last_saved_step = series->last_step();
   if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);
   s.cells_csv = f.cells_csv;

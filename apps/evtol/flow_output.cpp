@@ -9,16 +9,21 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <vtkAppendFilter.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkCompositeDataSet.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkInformation.h>
 #include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "json_writer.hpp"
@@ -40,8 +45,6 @@ int vtk_type(mgfv::CellType t) {
   return VTK_EMPTY_CELL;
 }
 
-std::string step_file(int step) { return fmt::format("flow/step_{:06d}.vtu", step); }
-
 void write_text(const std::filesystem::path& path, std::string_view text) {
   std::ofstream out(path, std::ios::binary);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
@@ -50,106 +53,162 @@ void write_text(const std::filesystem::path& path, std::string_view text) {
 
 }  // namespace
 
-struct VtkSeries::Grid {
+// One mesh's grid and its arrays, which update() fills in place.
+struct VtkSeries::Block {
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> points;
   vtkNew<vtkDoubleArray> rho, velocity, pressure, mach, time;
   vtkNew<vtkUnsignedCharArray> cell_type;
   vtkNew<vtkIntArray> domain;
-};
+  Eigen::Index first_node = 0, first_cell = 0;  // in the nodes and states passed in
 
-VtkSeries::VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, bool domain_array)
-    : grid_(std::make_unique<Grid>()) {
-  Grid& g = *grid_;
-  vtkIdType n = 0, nodes_total = 0, connectivity = 0;
-  for (const mgfv::Mesh* mesh : meshes) {
-    n += mesh->num_cells();
-    nodes_total += mesh->num_nodes();
-    connectivity += static_cast<vtkIdType>(mesh->cell_node_indices().size());
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(n, connectivity);
-  std::vector<int> types;
-  types.reserve(static_cast<std::size_t>(n));
-  g.cell_type->SetName("cell_type");
-  g.cell_type->SetNumberOfTuples(n);
-  g.domain->SetName("domain");
-  g.domain->SetNumberOfTuples(domain_array ? n : 0);
-  std::array<vtkIdType, 8> ids{};
-  vtkIdType cell = 0, node_offset = 0;
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    const mgfv::Mesh& mesh = *meshes[k];
-    for (mgfv::Index c = 0; c < mesh.num_cells(); ++c, ++cell) {
+  // `domain` < 0: no domain array.
+  Block(const mgfv::Mesh& mesh, int domain_index, Eigen::Index node_offset, Eigen::Index cell_offset)
+      : first_node(node_offset), first_cell(cell_offset) {
+    const vtkIdType n = mesh.num_cells();
+    vtkNew<vtkCellArray> cells;
+    cells->AllocateExact(n, static_cast<vtkIdType>(mesh.cell_node_indices().size()));
+    std::vector<int> types;
+    types.reserve(static_cast<std::size_t>(n));
+    cell_type->SetName("cell_type");
+    cell_type->SetNumberOfTuples(n);
+    std::array<vtkIdType, 8> ids{};
+    for (mgfv::Index c = 0; c < mesh.num_cells(); ++c) {
       const mgfv::CellType t = mesh.cell_type(c);
       const std::span<const mgfv::Index> nodes = mesh.cell_nodes(c);
       for (std::size_t i = 0; i < nodes.size(); ++i) {
         // VTK's wedge lists each triangle the other way round (mesh.hpp); the map is its own inverse.
-        ids[i] = node_offset +
-                 (t == mgfv::CellType::prism ? nodes[static_cast<std::size_t>(mgfv::vtk_wedge_to_prism[i])] : nodes[i]);
+        ids[i] = t == mgfv::CellType::prism ? nodes[static_cast<std::size_t>(mgfv::vtk_wedge_to_prism[i])] : nodes[i];
       }
       cells->InsertNextCell(static_cast<vtkIdType>(nodes.size()), ids.data());
       types.push_back(vtk_type(t));
-      g.cell_type->SetValue(cell, static_cast<unsigned char>(t));
-      if (domain_array) g.domain->SetValue(cell, static_cast<int>(k));
+      cell_type->SetValue(c, static_cast<unsigned char>(t));
     }
-    node_offset += mesh.num_nodes();
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(mesh.num_nodes());
+    grid->SetPoints(points);
+    grid->SetCells(types.data(), cells);
+    const auto scalar = [&](vtkDoubleArray* a, const char* name, int components) {
+      a->SetName(name);
+      a->SetNumberOfComponents(components);
+      a->SetNumberOfTuples(n);
+      grid->GetCellData()->AddArray(a);
+    };
+    scalar(rho, "rho", 1);
+    scalar(velocity, "velocity", 3);
+    scalar(pressure, "p", 1);
+    scalar(mach, "Mach", 1);
+    grid->GetCellData()->AddArray(cell_type);
+    if (domain_index >= 0) {
+      domain->SetName("domain");
+      domain->SetNumberOfTuples(n);
+      domain->FillValue(domain_index);
+      grid->GetCellData()->AddArray(domain);
+    }
+    time->SetName("TimeValue");
+    time->SetNumberOfTuples(1);
+    grid->GetFieldData()->AddArray(time);
   }
-  g.points->SetDataTypeToDouble();
-  g.points->SetNumberOfPoints(nodes_total);
-  g.grid->SetPoints(g.points);
-  g.grid->SetCells(types.data(), cells);
-  const auto scalar = [&](vtkDoubleArray* a, const char* name, int components) {
-    a->SetName(name);
-    a->SetNumberOfComponents(components);
-    a->SetNumberOfTuples(n);
-    g.grid->GetCellData()->AddArray(a);
-  };
-  scalar(g.rho, "rho", 1);
-  scalar(g.velocity, "velocity", 3);
-  scalar(g.pressure, "p", 1);
-  scalar(g.mach, "Mach", 1);
-  g.grid->GetCellData()->AddArray(g.cell_type);
-  if (domain_array) g.grid->GetCellData()->AddArray(g.domain);
-  g.time->SetName("TimeValue");
-  g.time->SetNumberOfTuples(1);
-  g.grid->GetFieldData()->AddArray(g.time);
+
+  void update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas) {
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
+      const Eigen::Index k = first_node + i;
+      points->SetPoint(i, nodes(0, k), nodes(1, k), nodes(2, k));
+    }
+    points->Modified();
+    for (vtkIdType c = 0; c < rho->GetNumberOfTuples(); ++c) {
+      const mgfv::Primitive w = gas.primitive(q.col(first_cell + c));
+      rho->SetValue(c, w.rho);
+      velocity->SetTuple3(c, w.u.x(), w.u.y(), w.u.z());
+      pressure->SetValue(c, w.p);
+      mach->SetValue(c, w.u.norm() / std::sqrt(gas.gamma * w.p / w.rho));
+    }
+    time->SetValue(0, t);
+    for (vtkDataArray* a : {static_cast<vtkDataArray*>(rho), static_cast<vtkDataArray*>(velocity),
+                            static_cast<vtkDataArray*>(pressure), static_cast<vtkDataArray*>(mach),
+                            static_cast<vtkDataArray*>(time)}) {
+      a->Modified();
+    }
+  }
+};
+
+struct VtkSeries::Appended {
+  vtkNew<vtkAppendFilter> filter;
+};
+
+VtkSeries::VtkSeries(const mgfv::Mesh& mesh) { blocks_.push_back(std::make_unique<Block>(mesh, -1, 0, 0)); }
+
+VtkSeries::VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, std::vector<std::string> names)
+    : names_(std::move(names)) {
+  if (meshes.empty() || names_.size() != meshes.size()) {
+    throw std::invalid_argument(fmt::format("VtkSeries: {} meshes but {} names", meshes.size(), names_.size()));
+  }
+  Eigen::Index nodes = 0, cells = 0;
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    blocks_.push_back(std::make_unique<Block>(*meshes[k], static_cast<int>(k), nodes, cells));
+    nodes += meshes[k]->num_nodes();
+    cells += meshes[k]->num_cells();
+  }
 }
 
 VtkSeries::~VtkSeries() = default;
 
-vtkUnstructuredGrid* VtkSeries::grid() const { return grid_->grid; }
+std::string VtkSeries::step_file(int step) const {
+  return fmt::format("flow/step_{:06d}.{}", step, multiblock() ? "vtm" : "vtu");
+}
+
+vtkUnstructuredGrid* VtkSeries::grid() {
+  if (blocks_.size() == 1) return blocks_.front()->grid;
+  if (!all_) {
+    all_ = std::make_unique<Appended>();
+    all_->filter->MergePointsOff();
+    for (const auto& b : blocks_) all_->filter->AddInputData(b->grid);
+  }
+  all_->filter->Update();
+  return all_->filter->GetOutput();
+}
 
 void VtkSeries::update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas) {
-  Grid& g = *grid_;
-  for (Eigen::Index i = 0; i < nodes.cols(); ++i) g.points->SetPoint(i, nodes(0, i), nodes(1, i), nodes(2, i));
-  g.points->Modified();
-  for (Eigen::Index c = 0; c < q.cols(); ++c) {
-    const mgfv::Primitive w = gas.primitive(q.col(c));
-    g.rho->SetValue(c, w.rho);
-    g.velocity->SetTuple3(c, w.u.x(), w.u.y(), w.u.z());
-    g.pressure->SetValue(c, w.p);
-    g.mach->SetValue(c, w.u.norm() / std::sqrt(gas.gamma * w.p / w.rho));
+  const Block& last = *blocks_.back();
+  const Eigen::Index n_nodes = last.first_node + last.points->GetNumberOfPoints();
+  const Eigen::Index n_cells = last.first_cell + last.rho->GetNumberOfTuples();
+  if (nodes.cols() != n_nodes || q.cols() != n_cells) {
+    throw std::invalid_argument(fmt::format("VtkSeries: {} nodes and {} states for a grid of {} nodes and {} cells",
+                                            nodes.cols(), q.cols(), n_nodes, n_cells));
   }
-  g.time->SetValue(0, t);
-  for (vtkDataArray* a : {static_cast<vtkDataArray*>(g.rho), static_cast<vtkDataArray*>(g.velocity),
-                          static_cast<vtkDataArray*>(g.pressure), static_cast<vtkDataArray*>(g.mach),
-                          static_cast<vtkDataArray*>(g.time)}) {
-    a->Modified();
-  }
+  for (const auto& b : blocks_) b->update(t, nodes, q, gas);
 }
 
 void VtkSeries::write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
                       const mgfv::IdealGas& gas) {
   update(t, nodes, q, gas);
-  Grid& g = *grid_;
   const std::filesystem::path path = out.file(step_file(step));
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(path.string().c_str());
-  writer->SetInputData(g.grid);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("could not write " + path.string());
+  int ok = 0;
+  if (!multiblock()) {
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetFileName(path.string().c_str());
+    writer->SetInputData(blocks_.front()->grid);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    ok = writer->Write();
+  } else {
+    vtkNew<vtkMultiBlockDataSet> all;
+    all->SetNumberOfBlocks(static_cast<unsigned>(blocks_.size()));
+    for (std::size_t k = 0; k < blocks_.size(); ++k) {
+      all->SetBlock(static_cast<unsigned>(k), blocks_[k]->grid);
+      all->GetMetaData(static_cast<unsigned>(k))->Set(vtkCompositeDataSet::NAME(), names_[k].c_str());
+    }
+    // The blocks go to flow/step_NNNNNN/step_NNNNNN_K.vtu beside the .vtm.
+    vtkNew<vtkXMLMultiBlockDataWriter> writer;
+    writer->SetFileName(path.string().c_str());
+    writer->SetInputData(all);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    ok = writer->Write();
+  }
+  if (ok != 1) throw std::runtime_error("could not write " + path.string());
   written_.emplace_back(step, t);
 }
 
@@ -346,7 +405,7 @@ void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
   if (!s.domains.empty()) write_tree(j, s);
 
   j.key("outputs").begin_object();
-  j.key("vtu_files").value(s.vtu_files).key("last_saved_step").value(s.last_saved_step);
+  j.key("flow_files").value(s.flow_files).key("last_saved_step").value(s.last_saved_step);
   j.key("cells_csv").value(s.cells_csv);
   j.end_object();
   j.key("wall_time_s").value(s.wall_time_s);

@@ -1,6 +1,7 @@
 #pragma once
-// What `evtol flow` writes: a VTK time series (flow/step_NNNNNN.vtu per saved step, indexed by
-// flow.pvd, readable by ParaView), cells.csv at the end on request, and summary.json.
+// What `evtol flow` writes: a VTK time series indexed by flow.pvd, readable by ParaView (per
+// saved step flow/step_NNNNNN.vtu for one mesh, or flow/step_NNNNNN.vtm, a multiblock file with
+// one block per domain, for a tree), cells.csv at the end on request, and summary.json.
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -22,37 +23,48 @@ class vtkUnstructuredGrid;
 
 namespace evtol::app::flow {
 
-/// The cells of a mesh as a VTK unstructured grid, one .vtu per saved step: the node positions
-/// at that time and the cell data rho, velocity (3 components), p, Mach and cell_type (0 tetra,
+/// The cells of a mesh as a VTK unstructured grid per saved step: the node positions at that
+/// time and the cell data rho, velocity (3 components), p, Mach and cell_type (0 tetra,
 /// 1 pyramid, 2 prism, 3 hexa, as mgfv::CellType). Prisms are written as VTK_WEDGE through
-/// mgfv::vtk_wedge_to_prism. Several meshes (the domains of a tree) are written side by side
-/// in one grid, their nodes and cells in the order given, with a cell array `domain` (the
-/// mesh's index) when `domain_array` is set.
+/// mgfv::vtk_wedge_to_prism.
+///
+/// One mesh is written as flow/step_NNNNNN.vtu. The domains of a tree (several meshes with
+/// their names) are written as a multiblock file, flow/step_NNNNNN.vtm, with one named block
+/// per domain in flow/step_NNNNNN/ (ParaView shows and hides them by name), each with a cell
+/// array `domain` (the mesh's index). The nodes and states passed in are those of all meshes
+/// side by side, in the order given.
 class VtkSeries {
  public:
-  explicit VtkSeries(const mgfv::Mesh& mesh) : VtkSeries(std::vector<const mgfv::Mesh*>{&mesh}, false) {}
-  VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, bool domain_array);
+  explicit VtkSeries(const mgfv::Mesh& mesh);
+  VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, std::vector<std::string> names);
   ~VtkSeries();
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
 
-  /// Writes flow/step_<step>.vtu (six digits) into `out`.
+  /// Writes flow/step_<step>.vtu or .vtm (six digits) into `out`.
   void write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
              const mgfv::IdealGas& gas);
-  /// Sets the grid's nodes and cell data without writing (for pictures of it).
+  /// Sets the grids' nodes and cell data without writing (for pictures of them).
   void update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas);
-  /// The grid as last updated or written: nodes and the cell arrays rho, velocity, p, Mach.
-  [[nodiscard]] vtkUnstructuredGrid* grid() const;
+  /// All cells as last updated or written, in one grid (the domains appended in order, with
+  /// their `domain` array): nodes and the cell arrays rho, velocity, p, Mach.
+  [[nodiscard]] vtkUnstructuredGrid* grid();
   /// Writes the index of the files written so far, flow.pvd.
   void write_index(const OutputDir& out) const;
 
+  [[nodiscard]] bool multiblock() const { return !names_.empty(); }
   [[nodiscard]] int files() const { return static_cast<int>(written_.size()); }
   /// The step of the last file written, -1 before the first.
   [[nodiscard]] int last_step() const { return written_.empty() ? -1 : written_.back().first; }
+  /// The file of a step, relative to the output folder.
+  [[nodiscard]] std::string step_file(int step) const;
 
  private:
-  struct Grid;
-  std::unique_ptr<Grid> grid_;
+  struct Block;
+  std::vector<std::unique_ptr<Block>> blocks_;
+  std::vector<std::string> names_;  // empty: one mesh, .vtu
+  struct Appended;
+  std::unique_ptr<Appended> all_;  // the blocks in one grid, made on the first call of grid()
   std::vector<std::pair<int, double>> written_;  // (step, t)
 };
 
@@ -146,7 +158,7 @@ struct FlowSummary {
   std::optional<double> max_freestream_deviation;  // exact kind free_stream: max |q - q_inf| over the steps
   std::vector<DomainRecord> domains;               // a tree case's
   std::vector<InterfaceRecord> interfaces;         // a tree case's, one per child
-  int vtu_files = 0;
+  int flow_files = 0;  // .vtu or .vtm
   int last_saved_step = -1;
   bool cells_csv = false;
   double wall_time_s = 0.0;

@@ -139,8 +139,12 @@ class TreeGrid final : public FlowGrid {
 
   [[nodiscard]] std::unique_ptr<VtkSeries> vtk_series() const override {
     std::vector<const mgfv::Mesh*> meshes;
-    for (const sliding::Domain& d : flow_->tree().domains()) meshes.push_back(&d.mesh);
-    return std::make_unique<VtkSeries>(meshes, true);
+    std::vector<std::string> names;
+    for (const sliding::Domain& d : flow_->tree().domains()) {
+      meshes.push_back(&d.mesh);
+      names.push_back(d.name);
+    }
+    return std::make_unique<VtkSeries>(meshes, std::move(names));
   }
 
   void add_to(FlowSummary& s) const override {

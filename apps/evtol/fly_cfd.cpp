@@ -169,10 +169,10 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
-// The flow field of the current pose in SI, all domains in one grid with a `domain` array.
+// The flow field of the current pose in SI: one multiblock file per saved step, a block per domain.
 class FlowSeries {
  public:
-  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(meshes(f), true) {}
+  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(meshes(f), names(f)) {}
   void write(const OutputDir& out, const cfd::CoupledFlight& f) {
     series_.write(out, static_cast<int>(f.steps_done()), f.time_s(), nodes_m(f),
                   cfd::to_si(f.flow_state(), f.settings().units), f.settings().flow.gas);
@@ -228,6 +228,11 @@ class FlowSeries {
     std::vector<const mgfv::Mesh*> m;
     for (int k = 0; k < f.flow().tree().size(); ++k) m.push_back(&f.flow().tree().domain(k).mesh);
     return m;
+  }
+  static std::vector<std::string> names(const cfd::CoupledFlight& f) {
+    std::vector<std::string> n;
+    for (int k = 0; k < f.flow().tree().size(); ++k) n.push_back(f.flow().tree().domain(k).name);
+    return n;
   }
   flow::VtkSeries series_;
   int pictures_ = 0;

@@ -1,7 +1,7 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
 evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp gmsh_mesh_reader_test.cpp
-                 vtu_mesh_reader_test.cpp
+                 vtu_mesh_reader_test.cpp vtk_series_test.cpp
                  LIBS evtol_app_core Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS unit)
 
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
@@ -42,7 +42,7 @@ evtol_cli_test("flow without a case says it needs one" CODE 3 REGEX "not availab
 set(_cfd_short --set flight.end_time_s=0.02 --set cfd.courant=0.5 --set cfd.spinup_s=0.004
                --set cfd.checkpoint_every=5 --set cfd.output_every=5)
 evtol_cli_test("fly --aero disk flies on the tiny grid" CODE 0 OUT ${_work}/fly-disk
-               FILES history.csv flow_steps.csv summary.json flow.pvd flow/step_000005.vtu grid/outer.msh figures/altitude_yaw.png
+               FILES history.csv flow_steps.csv summary.json flow.pvd flow/step_000005.vtm flow/step_000005/step_000005_10.vtu grid/outer.msh figures/altitude_yaw.png
                      figures/flow_end_iso.png figures/flow_end_slice.png
                REGEX "flow steps"
                ARGS fly --aero disk ${_cfd_short} --checkpoints ${_work}/fly-disk-checkpoints --out ${_work}/fly-disk)

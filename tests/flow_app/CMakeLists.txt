@@ -113,22 +113,22 @@ endforeach()
 
 # Three levels in a uniform flow, 20 steps: the flow stays uniform, every interface closes.
 evtol_cli_test("three levels of rotating interfaces keep a uniform flow" CODE 0 OUT ${_work}/rotating
-                FILES flow.pvd flow/step_000000.vtu flow/step_000020.vtu summary.json
+                FILES flow.pvd flow/step_000000.vtm flow/step_000020.vtm flow/step_000020/step_000020_2.vtu summary.json
                 REGEX "1246 cells in 3 domains.*max free-stream deviation [0-9.]+e-(1[3-9]|[2-9][0-9]).*interface sphere \\| box: .*interface cylinder \\| sphere: "
                 ARGS flow ${_examples}/rotating_interfaces.toml --set time.end_time=1.0 --out ${_work}/rotating)
 set_tests_properties("flow cli: three levels of rotating interfaces keep a uniform flow" PROPERTIES
                      FIXTURES_SETUP flow_rotating)
 flow_summary_test("three levels: the summary's figures are at round-off" ${_work}/rotating flow_rotating
                   "${_checks_at_round_off}|domains/2/cells>=100|interfaces/1/steps>=20")
-add_test(NAME "flow cli: three levels: the .vtu holds every domain's cells" COMMAND ${CMAKE_COMMAND} -E cat
-         ${_work}/rotating/flow/step_000020.vtu)
-set_tests_properties("flow cli: three levels: the .vtu holds every domain's cells" PROPERTIES LABELS unit
+add_test(NAME "flow cli: three levels: the .vtm names every domain's block" COMMAND ${CMAKE_COMMAND} -E cat
+         ${_work}/rotating/flow/step_000020.vtm)
+set_tests_properties("flow cli: three levels: the .vtm names every domain's block" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED flow_rotating
-                     PASS_REGULAR_EXPRESSION "NumberOfCells=\"1246\".*Name=\"domain\"")
+                     PASS_REGULAR_EXPRESSION "name=\"box\" file=\"step_000020/step_000020_0.vtu\".*name=\"sphere\".*name=\"cylinder\" file=\"step_000020/step_000020_2.vtu\"")
 
 # Sod across the rotating cylinder, 5 steps: the error against the exact solution is printed.
 evtol_cli_test("sod across a rotating interface" CODE 0 OUT ${_work}/sod-interface
-                FILES flow.pvd flow/step_000005.vtu summary.json
+                FILES flow.pvd flow/step_000005.vtm summary.json
                 REGEX "6144 cells in 2 domains.*l1_rho [0-9.]+e-0[23].*interface cylinder \\| tube: "
                 ARGS flow ${_examples}/sod_across_interface.toml --set time.end_time=0.05 --out ${_work}/sod-interface)
 set_tests_properties("flow cli: sod across a rotating interface" PROPERTIES FIXTURES_SETUP flow_sod_interface)
@@ -141,7 +141,7 @@ flow_summary_test("sod across a rotating interface: closure and totals" ${_work}
 
 # The closed box with a pulse, 5 steps with the inner loop to round-off: the totals stay.
 evtol_cli_test("a pulse in a closed box with turning domains" CODE 0 OUT ${_work}/pulse
-                FILES flow.pvd flow/step_000005.vtu summary.json
+                FILES flow.pvd flow/step_000005.vtm summary.json
                 ARGS flow ${_examples}/pulse_closed_box.toml --set time.end_time=0.25 --out ${_work}/pulse)
 set_tests_properties("flow cli: a pulse in a closed box with turning domains" PROPERTIES FIXTURES_SETUP flow_pulse)
 flow_summary_test("a pulse in a closed box: the totals stay" ${_work}/pulse flow_pulse
