@@ -24,7 +24,9 @@ add_library(evtol_grid STATIC
   grid/grid_layout.cpp
   grid/blade_geometry.cpp
   grid/mesh_size.cpp
+  grid/gmsh_cad.cpp
   grid/aircraft_grid.cpp
+  grid/propeller_grid.cpp
   grid/grid_metrics.cpp)
 target_include_directories(evtol_grid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_grid PUBLIC evtol_flight evtol::mgfv PRIVATE Gmsh::Gmsh)
@@ -33,7 +35,8 @@ evtol_warnings(evtol_grid)
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
-  grid/grid_case_reader.cpp cfd_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp flow_output.cpp)
+  grid/grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp
+  flow_output.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
@@ -43,7 +46,7 @@ evtol_warnings(evtol_app_core)
 # The coupled CFD flight: the grid as a domain tree, the domains' motions for a pose of the
 # aircraft. No printing: the app and the tests share it.
 add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp cfd/held_loads.cpp cfd/ground_footprint.cpp
-  cfd/coupled_flight.cpp cfd/checkpoint.cpp)
+  cfd/coupled_flight.cpp cfd/checkpoint.cpp cfd/propeller_test.cpp)
 target_include_directories(evtol_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_cfd PUBLIC evtol_grid evtol_app_core evtol::sliding PRIVATE fmt::fmt)
 target_compile_features(evtol_cfd PUBLIC cxx_std_20)
@@ -62,6 +65,7 @@ add_executable(evtol_app
   flow_tree_case.cpp
   flow_tree_grid.cpp
   mesh_command.cpp
+  propcal_command.cpp
   grid/surface_picture.cpp
   unavailable_command.cpp
   versions.cpp

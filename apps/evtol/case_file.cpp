@@ -252,18 +252,18 @@ std::string CaseFile::text(const std::string& key) {
   return node->value<std::string>().value();
 }
 
-std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
+std::vector<double> CaseFile::read_numbers(const std::string& key, std::size_t min_size, std::size_t max_size,
+                                           const std::string& expected, const Bounds& bounds) {
   read_.insert(key);
   const toml::node* node = find(key);
-  const std::string expected = fmt::format("an array of three numbers, each {}", bounds.text);
   if (node == nullptr) throw missing(key, expected);
   const toml::array* a = node->as_array();
-  if (a == nullptr || a->size() != 3) {
+  if (a == nullptr || a->size() < min_size || a->size() > max_size) {
     throw error_at(key, fmt::format("expected {}, got {}", expected,
                                     a ? fmt::format("{} elements", a->size()) : type_name(*node)));
   }
-  std::array<double, 3> v{};
-  for (std::size_t i = 0; i < 3; ++i) {
+  std::vector<double> v(a->size());
+  for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::node& e = *a->get(i);
     if (!e.is_number() || !bounds.contains(e.value<double>().value())) {
       throw error_at(key, fmt::format("expected {}; element {} is {}", expected, i + 1,
@@ -272,6 +272,18 @@ std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bo
     v[i] = e.value<double>().value();
   }
   return v;
+}
+
+std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
+  const std::vector<double> v = read_numbers(key, 3, 3, fmt::format("an array of three numbers, each {}", bounds.text), bounds);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback, const Bounds& bounds) {
+  read_.insert(key);
+  if (find(key) == nullptr) return fallback;
+  return read_numbers(key, 1, std::numeric_limits<std::size_t>::max(),
+                      fmt::format("a non-empty array of numbers, each {}", bounds.text), bounds);
 }
 
 void CaseFile::collect_unknown(const toml::table& table, const std::string& prefix,

@@ -54,6 +54,9 @@ class CaseFile {
                                       const std::vector<std::string>& allowed);
   [[nodiscard]] std::string text(const std::string& key);
   [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds = {});
+  /// A non-empty array of numbers, each within bounds; the fallback when the key is absent.
+  [[nodiscard]] std::vector<double> numbers_or(const std::string& key, const std::vector<double>& fallback,
+                                               const Bounds& bounds = {});
   [[nodiscard]] bool has(const std::string& key) const;
   /// The names of the tables directly under `section` (e.g. the tags under [boundary]), over
   /// the whole `base` chain and the overrides, sorted.
@@ -91,6 +94,8 @@ class CaseFile {
   [[nodiscard]] const toml::node* find(const std::string& key) const { return find_in_layers(key).node; }
   [[nodiscard]] std::string where(const std::string& key) const;
   [[nodiscard]] CaseError missing(const std::string& key, const std::string& expected) const;
+  [[nodiscard]] std::vector<double> read_numbers(const std::string& key, std::size_t min_size, std::size_t max_size,
+                                                 const std::string& expected, const Bounds& bounds);
   [[nodiscard]] double checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const;
   void collect_unknown(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) const;
 

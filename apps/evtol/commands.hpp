@@ -40,7 +40,16 @@ struct MeshOptions {
   bool gmsh_messages = false;    // gmsh's own output (with --verbose)
 };
 
+/// `evtol propcal`: the propeller-law constants of the grid's blades.
+struct PropcalOptions {
+  std::optional<std::filesystem::path> case_path;  // none: the embedded default case
+  std::filesystem::path out_dir;
+  std::vector<std::string> overrides;
+  std::string preset = "tiny";  // tiny, coarse, paper
+};
+
 int run_tune(const CommandOptions& options);
+int run_propcal(const PropcalOptions& options);
 int run_fly(const FlyOptions& options);
 int run_flow(const CommandOptions& options);
 int run_mesh(const MeshOptions& options);

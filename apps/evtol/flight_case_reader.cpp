@@ -115,9 +115,11 @@ void finish_flight_case(const CaseFile& c, const flight::FlightCase& f) {
 
 flight::FlightCase read_flight_case(CaseFile& c) {
   flight::FlightCase f = read_flight_keys(c);
-  // The [grid] and [cfd] tables belong to `evtol mesh` and the CFD flights; checked here all the same.
+  // The [grid], [cfd] and [propcal] tables belong to `evtol mesh`, the CFD flights and `evtol
+  // propcal`; checked here all the same.
   const grid::GridParams g = read_grid_params(c);
   (void)read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3);
+  (void)read_propcal_settings(c);
   c.reject_unknown_keys();
   finish_flight_case(c, f);
   return f;
@@ -126,7 +128,7 @@ flight::FlightCase read_flight_case(CaseFile& c) {
 MeshCase read_mesh_case(CaseFile& c) {
   flight::FlightCase f = read_flight_keys(c);
   const grid::GridParams g = read_grid_params(c);
-  MeshCase m{f, g, read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3)};
+  MeshCase m{f, g, read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3), read_propcal_settings(c)};
   c.reject_unknown_keys();
   finish_flight_case(c, m.flight);
   return m;

@@ -114,3 +114,36 @@ set_tests_properties("cli: fly --aero disk diverged run names the cell and the l
                      FIXTURES_REQUIRED fly_diverged_clean FIXTURES_SETUP fly_diverged)
 set_tests_properties("cli: fly --aero disk diverged run keeps its summary" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED fly_diverged)
+
+# evtol propcal on the tiny grid, shortened: two speeds 10 % either side of the hover speed, each
+# turned 1.5 revolutions in 15 deg steps (half a revolution of spin-up, the last half averaged).
+set(_propcal_short --set propcal.speed_ratios=[0.9,1.1] --set propcal.rotor_turn_deg=15 --set propcal.revolutions=1.5
+                   --set propcal.spinup_revolutions=0.5 --set propcal.average_revolutions=0.5)
+evtol_cli_test("propcal fits the propeller law on the tiny grid" CODE 0 OUT ${_work}/propcal
+               FILES propcal.json propcal_steps.csv propcal.png flow.pvd flow/step_000001.vtm flow/step_000001/step_000001_1.vtu
+                     grid/farfield.msh grid/prop.msh
+               REGEX "fit: A = .*paper 4\\.26e-05.*B = .*paper 1\\.89e-06"
+               ARGS propcal ${_propcal_short} --out ${_work}/propcal)
+set_tests_properties("cli: propcal fits the propeller law on the tiny grid" PROPERTIES FIXTURES_SETUP propcal)
+# The physics of the runs:
+# - the blades push the air down (thrust up) and the air resists their turn (torque > 0);
+# - momentum theory: the ideal power T^1.5 / sqrt(2 rho A) cannot exceed the power Q w, so the
+#   figure of merit is at most 1;
+# - after the same turn, the flows at two speeds are similar but for compressibility (tip Mach
+#   0.35 and 0.43; Prandtl-Glauert's 1 / sqrt(1 - M^2) differs by 4 % between them), so T / w^2
+#   of each is within 5 % of the common fit.
+add_test(NAME "cli: propcal: thrust, torque, figure of merit and the w^2 law" COMMAND ${CMAKE_COMMAND}
+         -DSUMMARY=${_work}/propcal/propcal.json
+         "-DCHECKS=runs/0/thrust_N>=1|runs/1/thrust_N>=1|runs/0/torque_Nm>=0.01|runs/1/torque_Nm>=0.01|runs/0/figure_of_merit>=1e-3|runs/0/figure_of_merit<=1|runs/1/figure_of_merit>=1e-3|runs/1/figure_of_merit<=1|fit/thrust_worst_deviation<=0.05|fit/thrust_coeff>=1e-7"
+         -P ${PROJECT_SOURCE_DIR}/tests/flow_app/check_summary.cmake)
+set_tests_properties("cli: propcal: thrust, torque, figure of merit and the w^2 law" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED propcal)
+evtol_cli_test("propcal refuses an empty list of speeds" CODE 2 OUT ${_work}/propcal-bad1
+               REGEX "alt12\\.toml|--set.*propcal\\.speed_ratios.*non-empty array"
+               ARGS propcal --set propcal.speed_ratios=[] --out ${_work}/propcal-bad1)
+evtol_cli_test("propcal refuses too few revolutions" CODE 2 OUT ${_work}/propcal-bad2
+               REGEX "propcal\\.revolutions.*cannot hold the spin-up"
+               ARGS propcal --set propcal.revolutions=2 --out ${_work}/propcal-bad2)
+evtol_cli_test("propcal refuses a far field too small for the propeller" CODE 2 OUT ${_work}/propcal-bad3
+               REGEX "\\[propcal\\] the far-field cylinder .* leaves .* m around the propeller cylinder and hub"
+               ARGS propcal --set propcal.far_field_radius_R=1.1 --out ${_work}/propcal-bad3)

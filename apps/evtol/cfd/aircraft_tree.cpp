@@ -3,16 +3,12 @@
 #include "gmsh_mesh_reader.hpp"
 
 namespace evtol::cfd {
-namespace {
-
 mgfv::Mesh read_scaled(const std::filesystem::path& file, double length_m) {
   mgfv::Mesh mesh = app::read_gmsh_mesh(file);
   mgfv::NodeCoords& x = mesh.nodes();
   for (mgfv::Index n = 0; n < x.size(); ++n) x.set(n, x[n] / length_m);
   return mesh;
 }
-
-}  // namespace
 
 sliding::DomainTree aircraft_tree(const std::filesystem::path& dir, const grid::GridLayout& layout) {
   const double length = layout.length_scale_m;

@@ -10,6 +10,10 @@
 
 namespace evtol::cfd {
 
+/// A domain file of a grid (metres) in the flow solver's units (coordinates over L). Throws
+/// std::runtime_error naming the file for a file that cannot be read.
+[[nodiscard]] mgfv::Mesh read_scaled(const std::filesystem::path& file, double length_m);
+
 /// Reads DIR/outer.msh ... DIR/prop8.msh (the `grid` folder of `evtol mesh`) and builds the
 /// tree for the layout the grid was made for. Throws std::runtime_error naming the file for a
 /// file that cannot be read, sliding::TreeError for a tag that is missing.

@@ -7,13 +7,12 @@
 #include <fmt/format.h>
 
 namespace evtol::cfd {
-namespace {
 
-// A motion in metres, expressed in solver units (x* = x / L): the rotation stays, the
-// translation scales.
 sliding::RigidMotion to_solver(const sliding::RigidMotion& m, double length_m) {
   return sliding::RigidMotion{m.rotation, m.translation / length_m};
 }
+
+namespace {
 
 // The body centre's world position for the pose: fixed to the aircraft.
 Eigen::Vector3d body_centre(const grid::GridLayout& layout, const AircraftPose& pose) {

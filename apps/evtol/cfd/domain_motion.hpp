@@ -26,6 +26,10 @@ struct AircraftPose {
   std::array<double, 8> rotor_angle_rad{};  // propeller k+1's turn since the start, right-handed about +y of the body
 };
 
+/// A motion in metres, expressed in solver units (x* = x / L): the rotation stays, the
+/// translation scales.
+[[nodiscard]] sliding::RigidMotion to_solver(const sliding::RigidMotion& m, double length_m);
+
 /// The start pose of the layout (attitude level, rotors at zero).
 [[nodiscard]] AircraftPose start_pose(const grid::GridLayout& layout);
 

@@ -1,0 +1,253 @@
+// evtol propcal: the propeller-law constants of the grid's own blades (the paper's Sec. 2.2,
+// Eqs. 15-16). Makes the standalone propeller grid (grid/propeller_grid.hpp) at a preset, runs
+// the propeller in still air at the case's [propcal] speeds (cfd/propeller_test.hpp) and fits
+// T = A w^2 and Q = B w^2. Writes propcal.json (the runs, the fit next to the paper's A and B and
+// the case's, the figure of merit against momentum theory), propcal_steps.csv (every flow step),
+// propcal.png (thrust and torque against the revolutions), flow.pvd with flow/step_00000K.vtm (the
+// flow at the end of run K) and grid/.
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "case_file.hpp"
+#include "case_layout.hpp"
+#include "cfd/coupled_flight.hpp"
+#include "cfd/propeller_test.hpp"
+#include "commands.hpp"
+#include "control/propeller_law.hpp"
+#include "embedded_cases.hpp"
+#include "figure.hpp"
+#include "flight_case_reader.hpp"
+#include "flow_output.hpp"
+#include "grid/blade_geometry.hpp"
+#include "grid/grid_presets.hpp"
+#include "grid/propeller_grid.hpp"
+#include "json_writer.hpp"
+#include "mgfv/euler_operator.hpp"
+#include "output_dir.hpp"
+
+namespace evtol::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The paper's nondimensional A and B (Sec. 2.2).
+constexpr double kPaperA = 4.26e-5, kPaperB = 1.89e-6;
+
+struct RunSummary {
+  double ratio = 0.0;
+  cfd::SpeedResult result;
+  double figure_of_merit = 0.0;  // T^1.5 / (sqrt(2 rho A_disk) Q w): ideal over actual power
+  double induced_mps = 0.0;      // momentum theory's sqrt(T / (2 rho A_disk))
+};
+
+void write_steps_csv(const std::filesystem::path& path, const std::vector<RunSummary>& runs) {
+  fmt::memory_buffer b;
+  fmt::format_to(std::back_inserter(b),
+                 "run,target_omega_radps,step,t_s,omega_radps,revolutions,thrust_N,torque_Nm,inner_iterations,"
+                 "first_residual,final_residual\n");
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const cfd::SpeedResult& r = runs[k].result;
+    for (std::size_t n = 0; n < r.steps.size(); ++n) {
+      const cfd::PropellerStep& s = r.steps[n];
+      fmt::format_to(std::back_inserter(b), "{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.6e},{:.6e}\n", k,
+                     r.omega_radps, n + 1, s.t_s, s.omega_radps, s.angle_rad / (2.0 * std::numbers::pi), s.thrust_N,
+                     s.torque_Nm, s.inner_iterations, s.first_residual, s.final_residual);
+    }
+  }
+  std::ofstream out(path, std::ios::binary);
+  out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  if (!out) throw std::runtime_error("could not write " + path.string());
+}
+
+void write_figure(const std::filesystem::path& path, const std::vector<RunSummary>& runs) {
+  Panel thrust{"Blade thrust: the fit A w^2 uses the mean of the last revolutions", "revolutions", "thrust / w^2 [N s^2]", {}};
+  Panel torque{"Blade torque (against the rotation)", "revolutions", "torque / w^2 [N m s^2]", {}};
+  for (const RunSummary& run : runs) {
+    const cfd::SpeedResult& r = run.result;
+    Series t{fmt::format("{:.0f} rad/s", r.omega_radps), {}, {}, false}, q = t;
+    const double w2 = r.omega_radps * r.omega_radps;
+    for (const cfd::PropellerStep& s : r.steps) {
+      const double rev = s.angle_rad / (2.0 * std::numbers::pi);
+      t.x.push_back(rev);
+      t.y.push_back(s.thrust_N / w2);
+      q.x.push_back(rev);
+      q.y.push_back(s.torque_Nm / w2);
+    }
+    thrust.series.push_back(std::move(t));
+    torque.series.push_back(std::move(q));
+  }
+  Figure f;
+  f.panels = {thrust, torque};
+  f.columns = 2;
+  f.height_px = 600;
+  write_png(f, path);
+}
+
+}  // namespace
+
+int run_propcal(const PropcalOptions& options) {
+  const auto start = Clock::now();
+  const auto preset = grid::parse_preset(options.preset);
+  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
+  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
+                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
+  c.apply_overrides(options.overrides);
+  const MeshCase m = read_mesh_case(c);
+  const grid::GridLayout layout = case_layout(m, c.source());
+  const PropcalRun& pc = m.propcal;
+  const double hover = control::hover_speed(m.flight.law, m.flight.mass_kg, m.flight.g);
+  const cfd::CfdSettings& cs = m.cfd.settings;
+  cfd::PropellerTestSettings ts;
+  ts.units = cs.units;
+  ts.flow = cs.flow;
+  ts.inner = cs.inner;
+  ts.rotor_turn_deg = pc.rotor_turn_deg;
+  ts.spinup_revolutions = pc.spinup_revolutions;
+  ts.revolutions = pc.revolutions;
+  ts.average_revolutions = pc.average_revolutions;
+  try {
+    (void)grid::far_field_cylinder(layout, pc.far_field, m.grid.min_gap_m);
+  } catch (const grid::GridError& e) {
+    throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
+  }
+
+  OutputDir out(options.out_dir);
+  const std::filesystem::path grid_dir = out.file("grid/prop.msh").parent_path();
+  spdlog::info("making the propeller grid ({} preset) ...", options.preset);
+  grid::GridBuildOptions build_options;
+  build_options.progress = [](const std::string& line) { spdlog::debug("{}", line); };
+  const grid::PropellerGridBuild grid =
+      grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, grid_dir, build_options);
+  const Eigen::Vector3d axis = grid::spin_axis(1);
+  cfd::PropellerTest test = [&] {
+    try {
+      return cfd::PropellerTest(cfd::propeller_tree(grid_dir, cs.units.length_m, grid.prop.centre, grid.prop.axis),
+                                grid.prop.centre, axis, ts);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
+    }
+  }();
+  const int steps = test.steps_for(hover);
+  spdlog::info("{} cells (far field {}, propeller {}); {} runs of {} flow steps ({:g} deg each, {:g} revolutions, "
+               "spin-up {:g}, the last {:g} averaged); hover speed {:.2f} rad/s",
+               test.cells(), grid.far_field_file.cells, grid.prop_file.cells, pc.speed_ratios.size(), steps,
+               ts.rotor_turn_deg, ts.revolutions, ts.spinup_revolutions, ts.average_revolutions, hover);
+
+  std::vector<const mgfv::Mesh*> meshes{&test.flow().tree().domain(0).mesh, &test.flow().tree().domain(1).mesh};
+  flow::VtkSeries series(meshes, {"farfield", "prop"});
+  const double rho = cs.units.density_kgpm3;
+  const double disk = std::numbers::pi * std::pow(layout.geometry.rotor.radius_m, 2);
+  std::vector<RunSummary> runs;
+  for (std::size_t k = 0; k < pc.speed_ratios.size(); ++k) {
+    RunSummary run;
+    run.ratio = pc.speed_ratios[k];
+    const double omega = run.ratio * hover;
+    const int every = std::max(1, steps / 8);
+    run.result = test.run(omega, [&](const cfd::PropellerStep& s, int n, int total) {
+      if (n % every == 0 || n == total) {
+        spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
+                     "{} inner iterations",
+                     k + 1, pc.speed_ratios.size(), omega, n, total, s.angle_rad / (2.0 * std::numbers::pi), s.thrust_N,
+                     s.torque_Nm, s.inner_iterations);
+      }
+    });
+    const cfd::SpeedResult& r = run.result;
+    if (r.thrust_N > 0.0 && r.torque_Nm > 0.0) {
+      run.induced_mps = std::sqrt(r.thrust_N / (2.0 * rho * disk));
+      run.figure_of_merit = std::pow(r.thrust_N, 1.5) / (std::sqrt(2.0 * rho * disk) * r.torque_Nm * r.omega_radps);
+    }
+    series.write(out, static_cast<int>(k), r.steps.back().t_s, test.nodes(r.steps.back().angle_rad), cfd::to_si(test.state(), cs.units),
+                 cs.flow.gas);
+    runs.push_back(std::move(run));
+  }
+  series.write_index(out);
+  std::vector<cfd::SpeedResult> results;
+  for (const RunSummary& r : runs) results.push_back(r.result);
+  const cfd::PropellerLawFit fit = cfd::fit_propeller_law(results, cs.units);
+
+  write_steps_csv(out.file("propcal_steps.csv"), runs);
+  write_figure(out.file("propcal.png"), runs);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  JsonWriter j;
+  j.begin_object();
+  j.key("case").value(c.source());
+  j.key("preset").value(options.preset);
+  j.key("cells").begin_object();
+  j.key("farfield").value(grid.far_field_file.cells).key("prop").value(grid.prop_file.cells);
+  j.key("total").value(static_cast<long long>(test.cells()));
+  j.end_object();
+  j.key("rotor_radius_m").value(layout.geometry.rotor.radius_m);
+  j.key("far_field").begin_object();
+  j.key("radius_m").value(grid.far_field.radius).key("height_m").value(grid.far_field.height);
+  j.key("radius_R").value(pc.far_field.radius_R).key("above_R").value(pc.far_field.above_R);
+  j.key("below_R").value(pc.far_field.below_R);
+  j.end_object();
+  j.key("hover_omega_radps").value(hover);
+  j.key("rotor_turn_deg").value(ts.rotor_turn_deg).key("revolutions").value(ts.revolutions);
+  j.key("spinup_revolutions").value(ts.spinup_revolutions).key("average_revolutions").value(ts.average_revolutions);
+  j.key("runs").begin_array();
+  for (const RunSummary& run : runs) {
+    const cfd::SpeedResult& r = run.result;
+    const double w2 = r.omega_radps * r.omega_radps;
+    j.begin_object();
+    j.key("speed_ratio").value(run.ratio).key("omega_radps").value(r.omega_radps);
+    j.key("tip_mach").value(r.omega_radps * layout.geometry.rotor.radius_m / cs.units.speed_mps);
+    j.key("flow_dt_s").value(r.dt_s).key("flow_steps").value(static_cast<long long>(r.steps.size()));
+    j.key("thrust_N").value(r.thrust_N).key("torque_Nm").value(r.torque_Nm);
+    j.key("thrust_coeff_Ns2").value(r.thrust_N / w2).key("torque_coeff_Nms2").value(r.torque_Nm / w2);
+    j.key("thrust_change_last_revolution").value(r.thrust_change);
+    j.key("torque_change_last_revolution").value(r.torque_change);
+    j.key("figure_of_merit").value(run.figure_of_merit);
+    j.key("momentum_theory_induced_mps").value(run.induced_mps);
+    j.key("wall_time_s").value(r.wall_s);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("fit").begin_object();
+  j.key("thrust_coeff_Ns2").value(fit.thrust_coeff_Ns2).key("torque_coeff_Nms2").value(fit.torque_coeff_Nms2);
+  j.key("thrust_coeff").value(fit.thrust_coeff).key("torque_coeff").value(fit.torque_coeff);
+  j.key("thrust_worst_deviation").value(fit.thrust_worst_deviation);
+  j.key("torque_worst_deviation").value(fit.torque_worst_deviation);
+  j.end_object();
+  j.key("paper").begin_object();
+  j.key("thrust_coeff").value(kPaperA).key("torque_coeff").value(kPaperB);
+  j.key("thrust_coeff_Ns2").value(kPaperA * rho * std::pow(cs.units.length_m, 4));
+  j.key("torque_coeff_Nms2").value(kPaperB * rho * std::pow(cs.units.length_m, 5));
+  j.end_object();
+  j.key("case_law").begin_object();
+  j.key("thrust_coeff_Ns2").value(m.flight.law.thrust_coeff).key("torque_coeff_Nms2").value(m.flight.law.torque_coeff);
+  j.end_object();
+  j.key("definitions").value("thrust: the blades' pressure force along the rotor axis (up); torque: the moment about "
+                             "the rotor centre the motor supplies against the air; coefficients nondimensional as the "
+                             "paper's: A / (rho L^4), B / (rho L^5) with w in rad/s; figure of merit T^1.5 / "
+                             "(sqrt(2 rho pi R^2) Q w)");
+  j.key("wall_time_s").value(wall);
+  j.end_object();
+  {
+    std::ofstream f(out.file("propcal.json"));
+    f << j.str() << '\n';
+    if (!f) throw std::runtime_error("could not write propcal.json");
+  }
+  out.commit();
+
+  spdlog::info("{:>10} {:>10} {:>10} {:>12} {:>12} {:>8} {:>10}", "w [rad/s]", "T [N]", "Q [N m]", "T/w^2", "Q/w^2",
+               "FM", "settled");
+  for (const RunSummary& run : runs) {
+    const cfd::SpeedResult& r = run.result;
+    const double w2 = r.omega_radps * r.omega_radps;
+    spdlog::info("{:>10.2f} {:>10.2f} {:>10.3f} {:>12.5g} {:>12.5g} {:>8.3f} {:>9.1f}%", r.omega_radps, r.thrust_N,
+                 r.torque_Nm, r.thrust_N / w2, r.torque_Nm / w2, run.figure_of_merit, 100.0 * r.thrust_change);
+  }
+  spdlog::info("fit: A = {:.4g} N s^2 ({:.3g} nondimensional; paper {:.3g}), B = {:.4g} N m s^2 ({:.3g}; paper {:.3g})",
+               fit.thrust_coeff_Ns2, fit.thrust_coeff, kPaperA, fit.torque_coeff_Nms2, fit.torque_coeff, kPaperB);
+  spdlog::info("wrote {} in {:.1f} s", out.final_path().string(), wall);
+  return ok;
+}
+
+}  // namespace evtol::app
