@@ -29,6 +29,7 @@
 #include "grid/propeller_grid.hpp"
 #include "json_writer.hpp"
 #include "mgfv/euler_operator.hpp"
+#include "mgfv/flow_error.hpp"
 #include "output_dir.hpp"
 
 namespace evtol::app {
@@ -149,14 +150,26 @@ int run_propcal(const PropcalOptions& options) {
     run.ratio = pc.speed_ratios[k];
     const double omega = run.ratio * hover;
     const int every = std::max(1, steps / 8);
-    run.result = test.run(omega, [&](const cfd::PropellerStep& s, int n, int total) {
-      if (n % every == 0 || n == total) {
-        spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
-                     "{} inner iterations",
-                     k + 1, pc.speed_ratios.size(), omega, n, total, s.angle_rad / (2.0 * std::numbers::pi), s.thrust_N,
-                     s.torque_Nm, s.inner_iterations);
-      }
-    });
+    int done = 0;
+    try {
+      run.result = test.run(omega, [&](const cfd::PropellerStep& s, int n, int total) {
+        done = n;
+        if (n % every == 0 || n == total) {
+          spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
+                       "{} inner iterations",
+                       k + 1, pc.speed_ratios.size(), omega, n, total, s.angle_rad / (2.0 * std::numbers::pi),
+                       s.thrust_N, s.torque_Nm, s.inner_iterations);
+        }
+      });
+    } catch (const mgfv::FlowError& e) {
+      // libmgfv speaks in solver units; say where that is in the grid and in metres too.
+      const int domain = test.flow().grid().domain_of_cell(e.cell());
+      const Eigen::Vector3d x = test.flow().op().geometry().cell_centre.col(e.cell()) * cs.units.length_m;
+      throw std::runtime_error(fmt::format(
+          "run {} at {:.1f} rad/s, flow step {} of {}: {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); nothing written "
+          "(shorter steps, propcal.rotor_turn_deg, may help)",
+          k + 1, omega, done + 1, steps, e.what(), test.flow().tree().domain(domain).name, x.x(), x.y(), x.z()));
+    }
     const cfd::SpeedResult& r = run.result;
     if (r.thrust_N > 0.0 && r.torque_Nm > 0.0) {
       run.induced_mps = std::sqrt(r.thrust_N / (2.0 * rho * disk));
