@@ -50,6 +50,8 @@ if(EVTOL_BUILD_APPS)
   find_package(tomlplusplus 3.3 REQUIRED)
   find_package(CLI11 2.1 REQUIRED)
   find_package(Gmsh REQUIRED)
+  # The figures are drawn through an X connection; the app checks that one opens (display_check.hpp).
+  find_package(X11 REQUIRED)
   # Debian's VTK 9.1 configuration expects MPI to have been found already.
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -55,6 +55,7 @@ evtol_warnings(evtol_cfd)
 add_executable(evtol_app
   main.cpp
   figure.cpp
+  display_check.cpp
   tune_command.cpp
   fly_command.cpp
   fly_cfd.cpp
@@ -74,7 +75,7 @@ set_target_properties(evtol_app PROPERTIES OUTPUT_NAME evtol RUNTIME_OUTPUT_DIRE
 target_compile_definitions(evtol_app PRIVATE EVTOL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(evtol_app PRIVATE
   evtol_app_core evtol_grid evtol_cfd evtol::evtol CLI11::CLI11 Gmsh::Gmsh SuiteSparse::config
-  fmt::fmt spdlog::spdlog ${VTK_LIBRARIES})
+  fmt::fmt spdlog::spdlog X11::X11 ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS evtol_app MODULES ${VTK_LIBRARIES})
 evtol_warnings(evtol_app)
 install(TARGETS evtol_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

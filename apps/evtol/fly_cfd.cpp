@@ -19,6 +19,7 @@
 #include "cfd/checkpoint.hpp"
 #include "cfd/coupled_flight.hpp"
 #include "commands.hpp"
+#include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "flight_case_reader.hpp"
 #include "flow_output.hpp"
@@ -270,6 +271,7 @@ int run_fly_cfd(const FlyOptions& options) {
     }
   }();
   const grid::GridLayout layout = case_layout(m, c.source());
+  require_display("fly");
 
   OutputDir out(options.out_dir);
   RunRecord run;

@@ -10,6 +10,7 @@
 
 #include "case_file.hpp"
 #include "commands.hpp"
+#include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
 #include "fly_outputs.hpp"
@@ -282,6 +283,7 @@ int run_fly(const FlyOptions& options) {
       if (cases[k].name == cases[i].name) throw CaseError("two cases share the name '" + cases[i].name + "'");
     }
   }
+  require_display("fly");
   for (const FlownCase& f : cases) {
     log_aircraft(f);
     warn_unreachable_yaw(f);

@@ -19,6 +19,7 @@
 #include "cfd/coupled_flight.hpp"
 #include "cfd/propeller_test.hpp"
 #include "commands.hpp"
+#include "display_check.hpp"
 #include "control/propeller_law.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
@@ -117,6 +118,7 @@ int run_propcal(const PropcalOptions& options) {
   } catch (const grid::GridError& e) {
     throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
   }
+  require_display("propcal");
 
   OutputDir out(options.out_dir);
   const std::filesystem::path grid_dir = out.file("grid/prop.msh").parent_path();

@@ -147,3 +147,11 @@ evtol_cli_test("propcal refuses too few revolutions" CODE 2 OUT ${_work}/propcal
 evtol_cli_test("propcal refuses a far field too small for the propeller" CODE 2 OUT ${_work}/propcal-bad3
                REGEX "\\[propcal\\] the far-field cylinder .* leaves .* m around the propeller cylinder and hub"
                ARGS propcal --set propcal.far_field_radius_R=1.1 --out ${_work}/propcal-bad3)
+
+# Without an X server the drawing commands stop at once with what to do (VTK would crash).
+foreach(cmd tune fly mesh propcal)
+  add_test(NAME "cli: ${cmd} without an X display says so" COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY
+           $<TARGET_FILE:evtol_app> ${cmd} --out ${_work}/no-display-${cmd})
+  set_tests_properties("cli: ${cmd} without an X display says so" PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "evtol ${cmd}: no X server to draw the figures with \\(DISPLAY is not set\\); run it as `xvfb-run -a")
+endforeach()
