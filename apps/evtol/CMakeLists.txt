@@ -38,7 +38,7 @@ add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp f
   grid/grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp
   flow_output.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv tomlplusplus::tomlplusplus fmt::fmt
+target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv evtol::sliding tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)

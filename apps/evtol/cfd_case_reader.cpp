@@ -41,6 +41,8 @@ CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_
   s.loading = loading == "uniform" ? mgfv::DiskLoading::uniform : mgfv::DiskLoading::linear;
   s.disk_thickness_m = c.number_or("cfd.disk_thickness_m", s.disk_thickness_m, pos);
   s.swirl = c.boolean_or("cfd.swirl", s.swirl);
+  s.interfaces.sliver_fraction =
+      c.number_or("cfd.interface_sliver_fraction", s.interfaces.sliver_fraction, Bounds{0.0, 0.5, false, "a fraction in [0, 0.5]"});
   s.footprint_speed_mps = c.number_or("cfd.footprint_speed_mps", s.footprint_speed_mps, pos);
   r.output_every = whole(c, "cfd.output_every", r.output_every, 0);
   r.checkpoint_every = whole(c, "cfd.checkpoint_every", r.checkpoint_every, 0);

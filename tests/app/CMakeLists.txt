@@ -155,3 +155,6 @@ foreach(cmd tune fly mesh propcal)
   set_tests_properties("cli: ${cmd} without an X display says so" PROPERTIES LABELS unit
                        PASS_REGULAR_EXPRESSION "evtol ${cmd}: no X server to draw the figures with \\(DISPLAY is not set\\); run it as `xvfb-run -a")
 endforeach()
+evtol_cli_test("fly --aero disk refuses a sliver fraction above one half" CODE 2 OUT ${_work}/fly-disk-bad-sliver
+               REGEX "cfd\\.interface_sliver_fraction.*a fraction in \\[0, 0\\.5\\]"
+               ARGS fly --aero disk --set cfd.interface_sliver_fraction=0.7 --out ${_work}/fly-disk-bad-sliver)

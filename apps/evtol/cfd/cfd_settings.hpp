@@ -6,6 +6,7 @@
 #include "mgfv/actuator_disk.hpp"
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
+#include "sliding/sliding_interface.hpp"
 
 namespace evtol::cfd {
 
@@ -61,6 +62,9 @@ struct CfdSettings {
   mgfv::DiskLoading loading = mgfv::DiskLoading::linear;
   double disk_thickness_m = 0.2;
   bool swirl = true;
+  // The sliding interfaces: with a sliver fraction > 0, face pairs that overlap in less than this
+  // fraction of the smaller face get no sub-face of their own (sliding::InterfaceSettings).
+  sliding::InterfaceSettings interfaces;
   // The ground footprint: where the ground-level wind reaches this speed.
   double footprint_speed_mps = 10.0;
 };

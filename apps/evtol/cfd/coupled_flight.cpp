@@ -41,9 +41,10 @@ sliding::TreeConditions aircraft_conditions(const sliding::DomainTree& tree, con
   return c;
 }
 
-sliding::TreeFlow make_flow(sliding::DomainTree tree, const mgfv::OperatorSettings& settings) {
+sliding::TreeFlow make_flow(sliding::DomainTree tree, const mgfv::OperatorSettings& settings,
+                            const sliding::InterfaceSettings& interfaces) {
   const sliding::TreeConditions conditions = aircraft_conditions(tree, mgfv::still_air(settings.gas));
-  return sliding::TreeFlow(std::move(tree), conditions, settings);
+  return sliding::TreeFlow(std::move(tree), conditions, settings, interfaces);
 }
 
 // The aircraft's walls: the composite tags whose condition is a slip wall.
@@ -157,7 +158,7 @@ CoupledFlight::CoupledFlight(const flight::FlightCase& flight_case, const flight
       layout_(layout),
       mode_(mode),
       settings_(settings),
-      flow_(make_flow(std::move(tree), settings.flow)),
+      flow_(make_flow(std::move(tree), settings.flow, settings.interfaces)),
       wall_tags_(aircraft_wall_tags(flow_)),
       footprint_(flow_.grid().topology, flow_.grid().global_tag(grid::kOuter, "ground")),
       aero_(mode == grid::AeroMode::disk
