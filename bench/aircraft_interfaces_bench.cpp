@@ -2,10 +2,10 @@
 // domains of an `evtol mesh` grid (ten interfaces, eight of them annular), the rotors turning
 // 10 degrees per step at the hover speed and the aircraft climbing, so every interface slides. Per step: the
 // interface work done once (intersection, closure solve, coupling faces) and the exchange at
-// every inner iteration, against the whole step. The exchange is measured: the best of three
-// residuals with the step's coupling faces less the best of three without them (the interface
-// faces then carry nothing), times the residuals of a step; the estimate from the coupling
-// faces' share of all faces is printed beside it.
+// every inner iteration, against the whole step. The exchange is measured: the residual with
+// the step's coupling faces less the residual without them (the interface faces then carry
+// nothing), timed in turn five times, the median of the differences times the residuals of a
+// step; the estimate from the coupling faces' share of all faces is printed beside it.
 // Usage: bench_aircraft_interfaces GRID_DIR [steps, default 3] [inner iterations, default 20]
 // (GRID_DIR: the `grid` folder that `evtol mesh` wrote for the default case).
 #include <omp.h>
@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
+#include <vector>
 #include <numbers>
 
 #include "cfd/aircraft_tree.hpp"
@@ -58,22 +59,24 @@ int main(int argc, char** argv) {
   // The step of 10 degrees at the hover speed (190 rad/s; tip Mach 0.39), in solver time (L/U).
   const double dt = (std::numbers::pi / 18.0) / 190.0 * 340.0 / layout.length_scale_m;
   double motion = 0.0, geometry_s = 0.0, interfaces = 0.0, solve = 0.0, residual = 0.0, residual_own = 0.0;
-  const auto best_residual = [&](const mgfv::States& state) {
-    double best = 1e300;
+  const auto time_residual = [&](const mgfv::States& state) {
     mgfv::States r;
-    for (int k = 0; k < 3; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      flow.op().residual(state, r);
-      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    return best;
+    const auto t0 = std::chrono::steady_clock::now();
+    flow.op().residual(state, r);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  double exchange_per_residual = 0.0;
   std::int32_t own = 0, coupling = 0;
   for (int s = 0; s < steps; ++s) {
     const auto before = evtol::cfd::domain_motions(layout, pose);
     pose.centre_of_mass_m.y() += 0.01;
     for (int k = 0; k < 8; ++k) pose.rotor_angle_rad[static_cast<std::size_t>(k)] += (k % 2 ? -1.0 : 1.0) * std::numbers::pi / 18.0;
-    flow.begin_step(before, evtol::cfd::domain_motions(layout, pose), dt, q);
+    const auto after = evtol::cfd::domain_motions(layout, pose);
+    flow.begin_step(before, after, dt, q);
     motion += flow.last_times().grid_motion;
     geometry_s += flow.last_times().geometry;
     interfaces += flow.last_times().interfaces;
@@ -82,21 +85,31 @@ int main(int argc, char** argv) {
     solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     own = flow.op().own_faces();
     coupling = flow.op().topology().faces() - own;
-    residual += best_residual(q);
-    flow.op().set_coupling_faces({});  // the next begin_step sets the next step's
-    residual_own += best_residual(q);
+    // With and without the coupling faces in turn (begin_step sets them again), five times:
+    // the machine's drift falls on both, and the median of the differences is the exchange.
+    std::vector<double> with, without, difference;
+    for (int k = 0; k < 5; ++k) {
+      if (k > 0) flow.begin_step(before, after, dt, q);
+      with.push_back(time_residual(q));
+      flow.op().set_coupling_faces({});  // the interface faces then carry nothing
+      without.push_back(time_residual(q));
+      difference.push_back(with.back() - without.back());
+    }
+    residual += median(with);
+    residual_own += median(without);
+    exchange_per_residual += std::max(0.0, median(difference));
   }
   const double step = (motion + geometry_s + interfaces + solve) / steps;
   const int residuals = 2 * inner_iterations + 1;
   const double estimate = residual / steps * coupling / (own + coupling) * residuals;
-  const double exchange = std::max(0.0, residual - residual_own) / steps * residuals;
+  const double exchange = exchange_per_residual / steps * residuals;
   std::printf("aircraft grid %s: %d cells, %d own faces, %d coupling sub-faces; %d threads\n", argv[1], cells, own,
               coupling, omp_get_max_threads());
   std::printf("per step (%d inner iterations): %.4f s; grid motion %.2f %%, geometry %.2f %%, interfaces once %.2f %%, "
               "inner iterations %.2f %%\n",
               inner_iterations, step, 100.0 * motion / steps / step, 100.0 * geometry_s / steps / step,
               100.0 * interfaces / steps / step, 100.0 * solve / steps / step);
-  std::printf("residual %.4f s with the coupling faces, %.4f s without (best of 3)\n", residual / steps,
+  std::printf("residual %.4f s with the coupling faces, %.4f s without (medians of 5 in turn)\n", residual / steps,
               residual_own / steps);
   std::printf("exchange (measured) %.2f %% (estimated from the faces' share %.2f %%); interface work in all: %.2f %% "
               "of the step\n",
