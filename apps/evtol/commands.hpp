@@ -41,10 +41,7 @@ struct MeshOptions {
 };
 
 /// `evtol propcal`: the propeller-law constants of the grid's blades.
-struct PropcalOptions {
-  std::optional<std::filesystem::path> case_path;  // none: the embedded default case
-  std::filesystem::path out_dir;
-  std::vector<std::string> overrides;
+struct PropcalOptions : CommandOptions {
   std::string preset = "tiny";  // tiny, coarse, paper
 };
 

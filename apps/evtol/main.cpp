@@ -90,16 +90,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"blades", "disk"}))
       ->default_val("blades");
   evtol::app::PropcalOptions propcal;
-  CLI::App* propcal_cmd =
-      app.add_subcommand("propcal", "fit the propeller law (Eqs. 15-16) to the grid's own blades in still air");
-  propcal_cmd->add_option("CASE", propcal.case_path, "TOML case file (default: the embedded alt12 case)")
-      ->check(CLI::ExistingFile);
-  propcal_cmd->add_option("--out", propcal.out_dir, "output folder (replaced as a whole when the run succeeds)")
-      ->default_val("out/propcal");
-  propcal_cmd->add_option("--set", propcal.overrides, "override a case value, e.g. --set propcal.revolutions=4")
-      ->allow_extra_args(false)
-      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->type_name("KEY=VALUE");
+  CLI::App* propcal_cmd = add_command(
+      app, "propcal", "fit the propeller law (Eqs. 15-16) to the grid's own blades in still air", propcal, "out/propcal");
   propcal_cmd->add_option("--preset", propcal.preset, "grid resolution of the propeller domain: tiny, coarse, paper")
       ->check(CLI::IsMember({"tiny", "coarse", "paper"}))
       ->default_val("tiny");

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cfd/spinup_ramp.hpp"
 #include "control/conventions.hpp"
 #include "mgfv/step_geometry.hpp"
 
@@ -207,15 +208,12 @@ AircraftPose CoupledFlight::pose() const {
 }
 
 double CoupledFlight::ramp_omega(double tau_s) const {
-  const double s = std::clamp(tau_s / (static_cast<double>(spinup_steps_) * flow_dt_s_), 0.0, 1.0);
-  return prepared_.hover_omega_radps * s * s * (3.0 - 2.0 * s);
+  return spinup_speed(prepared_.hover_omega_radps, tau_s / (static_cast<double>(spinup_steps_) * flow_dt_s_));
 }
 
 double CoupledFlight::ramp_turn(double tau_s) const {
-  // The integral of w0 (3 s^2 - 2 s^3) over tau = T s: w0 T (s^3 - s^4 / 2).
   const double total = static_cast<double>(spinup_steps_) * flow_dt_s_;
-  const double s = std::clamp(tau_s / total, 0.0, 1.0);
-  return prepared_.hover_omega_radps * total * (s * s * s - 0.5 * s * s * s * s);
+  return spinup_turn(prepared_.hover_omega_radps, total, tau_s / total);
 }
 
 CoupledFlight::Block CoupledFlight::spinup_block(long step) const {

@@ -10,6 +10,7 @@
 
 #include "cfd/domain_motion.hpp"
 #include "cfd/aircraft_tree.hpp"
+#include "cfd/spinup_ramp.hpp"
 
 namespace evtol::cfd {
 namespace {
@@ -72,8 +73,10 @@ double PropellerTest::spinup_time_s(double omega) const {
   return 2.0 * settings_.spinup_revolutions * 2.0 * std::numbers::pi / omega;
 }
 
+double PropellerTest::step_s(double omega) const { return settings_.rotor_turn_deg * std::numbers::pi / 180.0 / omega; }
+
 int PropellerTest::steps_for(double omega) const {
-  const double dt = settings_.rotor_turn_deg * std::numbers::pi / 180.0 / omega;
+  const double dt = step_s(omega);
   const double end = spinup_time_s(omega) +
                      (settings_.revolutions - settings_.spinup_revolutions) * 2.0 * std::numbers::pi / omega;
   return static_cast<int>(std::lround(end / dt));
@@ -94,21 +97,15 @@ SpeedResult PropellerTest::run(double omega, const std::function<void(const Prop
   const FlowUnits& u = s.units;
   SpeedResult r;
   r.omega_radps = omega;
-  r.dt_s = s.rotor_turn_deg * std::numbers::pi / 180.0 / omega;
+  r.dt_s = step_s(omega);
   const int steps = steps_for(omega);
   const double spinup_s = spinup_time_s(omega);
-  // The angle turned by t: w T (x^3 - x^4 / 2) in the spin-up (x = t / T), then w t - w T / 2.
+  // The angle turned by t: the ramp's (spinup_ramp.hpp), then w t - w T / 2.
   const auto angle = [&](double t) {
     if (t >= spinup_s) return omega * (t - 0.5 * spinup_s);
-    if (spinup_s <= 0.0) return omega * t;
-    const double x = t / spinup_s;
-    return omega * spinup_s * (x * x * x - 0.5 * x * x * x * x);
+    return spinup_turn(omega, spinup_s, t / spinup_s);
   };
-  const auto speed = [&](double t) {
-    if (t >= spinup_s || spinup_s <= 0.0) return omega;
-    const double x = t / spinup_s;
-    return omega * x * x * (3.0 - 2.0 * x);
-  };
+  const auto speed = [&](double t) { return t >= spinup_s ? omega : spinup_speed(omega, t / spinup_s); };
   q_.colwise() = s.flow.gas.conserved(mgfv::still_air(s.flow.gas));
   const Eigen::Vector3d centre = centre_m_ / u.length_m;
   for (int n = 0; n < steps; ++n) {

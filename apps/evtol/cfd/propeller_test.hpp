@@ -70,6 +70,8 @@ class PropellerTest {
   PropellerTest(sliding::DomainTree tree, const Eigen::Vector3d& centre_m, const Eigen::Vector3d& spin_axis,
                 const PropellerTestSettings& settings);
 
+  /// The flow step at w (rad/s): `rotor_turn_deg` of turn at that speed.
+  [[nodiscard]] double step_s(double omega_radps) const;
   /// Flow steps of a run at w (rad/s): the rotor turns `revolutions` in all.
   [[nodiscard]] int steps_for(double omega_radps) const;
   /// The spin-up's time at w: the ramp turns the rotor `spinup_revolutions` in twice the time

@@ -45,7 +45,6 @@ class FaceClassifier {
  public:
   FaceClassifier(const GridLayout& g, AeroMode mode) : g_(g), mode_(mode) {
     const flight::AircraftGeometry& a = g.geometry;
-    hub_half_ = flight::hub_half_height_m(a);
     const flight::ArmAxis arm = flight::front_starboard_arm_axis(a);
     for (const double sx : {1.0, -1.0}) {
       for (const double sz : {1.0, -1.0}) {
@@ -101,10 +100,8 @@ class FaceClassifier {
   // The hub of the pair that propeller k + 1 belongs to: its side, and in a propeller domain its
   // end discs too (they lie inside the cylinders).
   double on_hub(int k, const Eigen::Vector3d& p, bool with_ends) const {
-    const flight::AircraftGeometry& a = g_.geometry;
-    const Eigen::Vector3d& c = g_.props[static_cast<std::size_t>(k)].centre;
-    const Eigen::Vector3d mid(c.x(), a.pair_mid_y_m + g_.geometry_to_world.y(), c.z());
-    return on_cylinder(mid, Eigen::Vector3d::UnitY(), a.rotor.hub_radius_m, 2.0 * hub_half_, p, kTol, with_ends);
+    const CylinderShape hub = pair_hub(g_, k);
+    return on_cylinder(hub.centre, hub.axis, hub.radius, hub.height, p, kTol, with_ends);
   }
   bool in_rotor(int k, const Eigen::Vector3d& p) const {
     const Eigen::Vector3d d = p - g_.props[static_cast<std::size_t>(k)].centre;
@@ -114,7 +111,6 @@ class FaceClassifier {
 
   const GridLayout& g_;
   AeroMode mode_;
-  double hub_half_ = 0.0;
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> arms_;
   Eigen::Vector3d fuselage_centre_;
 };
@@ -163,7 +159,6 @@ GridBuild build_grid(const GridLayout& g, const MeshSizes& sizes, AeroMode mode,
                 a.fuselage.semi_axes_m.z());
     solids.push_back({3, fuselage});
     const flight::ArmAxis arm = flight::front_starboard_arm_axis(a);
-    const double hub_half = flight::hub_half_height_m(a);
     std::map<int, int> hub_of_pair;  // pair index (k / 2) -> hub volume
     for (int k = 0; k < 8; k += 2) {
       const Eigen::Vector3d& c = g.props[static_cast<std::size_t>(k)].centre;
@@ -172,9 +167,7 @@ GridBuild build_grid(const GridLayout& g, const MeshSizes& sizes, AeroMode mode,
       const Eigen::Vector3d hub = mirror.cwiseProduct(arm.hub_point_m) + g.geometry_to_world;
       const Eigen::Vector3d u = (hub - wall).normalized();
       solids.push_back({3, cad::add_cylinder(wall - 3.0 * a.arms.radius_m * u, hub, a.arms.radius_m)});
-      const Eigen::Vector3d mid(c.x(), a.pair_mid_y_m + g.geometry_to_world.y(), c.z());
-      const int hub_volume = cad::add_cylinder(mid - hub_half * Eigen::Vector3d::UnitY(),
-                                          mid + hub_half * Eigen::Vector3d::UnitY(), a.rotor.hub_radius_m);
+      const int hub_volume = cad::add_cylinder(pair_hub(g, k));
       hub_of_pair[k / 2] = hub_volume;
       solids.push_back({3, hub_volume});
     }

@@ -64,6 +64,17 @@ std::string domain_name(int domain) {
 
 int parent_of(int domain) { return domain == kOuter ? -1 : domain <= kBody ? domain - 1 : kBody; }
 
+CylinderShape pair_hub(const GridLayout& layout, int k) {
+  const flight::AircraftGeometry& a = layout.geometry;
+  const Eigen::Vector3d& c = layout.props[static_cast<std::size_t>(k)].centre;
+  CylinderShape hub;
+  hub.centre = Eigen::Vector3d(c.x(), a.pair_mid_y_m + layout.geometry_to_world.y(), c.z());
+  hub.axis = Eigen::Vector3d::UnitY();
+  hub.radius = a.rotor.hub_radius_m;
+  hub.height = 2.0 * flight::hub_half_height_m(a);
+  return hub;
+}
+
 GridLayout make_grid_layout(const flight::AircraftGeometry& geometry, double centre_of_mass_y,
                             double start_clearance_m, const GridParams& p, const ClimbLimits& limits) {
   flight::validate(geometry);

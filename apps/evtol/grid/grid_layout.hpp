@@ -89,6 +89,11 @@ inline constexpr int kOuter = 0, kMiddle = 1, kBody = 2, kFirstProp = 3;
 [[nodiscard]] std::string domain_name(int domain);    // "outer", "middle", "body", "prop1" ...
 [[nodiscard]] int parent_of(int domain);              // -1 for the outer domain
 
+// The hub of propeller k + 1's coaxial pair (k = 0 .. 7; both rotors of a pair share it): a
+// cylinder about the rotor axis, centred between the pair's rotor planes, crossing an end cap of
+// each of the pair's propeller cylinders.
+[[nodiscard]] CylinderShape pair_hub(const GridLayout& layout, int k);
+
 // Places the domains. `centre_of_mass_y` is the aircraft's centre of mass height in geometry
 // coordinates (from flight::mass_model); start_clearance_m the flight case's. Validates the
 // aircraft (flight::validate) and throws flight::GeometryError naming the parameter(s) and the

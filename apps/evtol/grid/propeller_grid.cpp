@@ -23,18 +23,6 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 
 constexpr int kFar = 0, kProp = 1;
 
-// The hub of propeller 1's pair, as the aircraft grid makes it (aircraft_grid.cpp).
-CylinderShape pair_hub(const GridLayout& g) {
-  const flight::AircraftGeometry& a = g.geometry;
-  const Eigen::Vector3d& c = g.props[0].centre;
-  CylinderShape hub;
-  hub.centre = Eigen::Vector3d(c.x(), a.pair_mid_y_m + g.geometry_to_world.y(), c.z());
-  hub.axis = Eigen::Vector3d::UnitY();
-  hub.radius = a.rotor.hub_radius_m;
-  hub.height = 2.0 * flight::hub_half_height_m(a);
-  return hub;
-}
-
 // Distance from p to a solid cylinder (0 inside).
 double to_cylinder(const CylinderShape& c, const Eigen::Vector3d& p) {
   const Eigen::Vector3d d = p - c.centre;
@@ -55,7 +43,7 @@ double far_field_size(const MeshSizes& s, const CylinderShape& prop, const Cylin
 CylinderShape far_field_cylinder(const GridLayout& layout, const FarFieldShape& shape, double min_gap_m) {
   const double r = layout.geometry.rotor.radius_m;
   const CylinderShape& prop = layout.props[0];
-  const CylinderShape hub = pair_hub(layout);
+  const CylinderShape hub = pair_hub(layout, 0);
   CylinderShape f;
   f.axis = Eigen::Vector3d::UnitY();
   const double top = prop.centre.y() + shape.above_R * r, bottom = prop.centre.y() - shape.below_R * r;
@@ -83,7 +71,7 @@ PropellerGridBuild build_propeller_grid(const GridLayout& g, const MeshSizes& si
   PropellerGridBuild build;
   build.prop = g.props[0];
   build.far_field = far_field_cylinder(g, shape, min_gap_m);
-  const CylinderShape hub = pair_hub(g);
+  const CylinderShape hub = pair_hub(g, 0);
   std::filesystem::create_directories(dir);
   app::GmshSession session(options.gmsh_messages);
   gmsh::model::add("evtol_propeller");
