@@ -1,7 +1,10 @@
 // The coupled CFD flight's cost: wall time per simulated second of `evtol fly --aero disk|blades`
-// on a grid of `evtol mesh`, and where a flow step's time goes (the flight loop, grid motion,
-// step geometry, interfaces once per step, disk sources, the inner iterations, which hold the
-// fluxes, gradients and the interfaces' exchange, the wall loads and footprint, a checkpoint).
+// on a grid of `evtol mesh`, and where a flow step's time goes: the flight loop, grid motion,
+// step geometry, interfaces once per step, disk sources, the inner iterations (split into the
+// residual's parts, EulerOperator::residual_times: primitives, gradients, limiters, the own
+// faces' fluxes, the coupling faces' fluxes, which are the interfaces' exchange, the gathering;
+// and the rest, the implicit updates), the wall loads and footprint; and the output: a
+// checkpoint and a flow field written as `evtol fly` writes it.
 // The default case (examples/takeoff_yaw/alt12.toml) with its [cfd] settings; the spin-up is
 // cut to two flow steps so that the steps timed are flight steps.
 // Usage: bench_cfd_flight GRID_DIR disk|blades [flight steps, default 8] [KEY=VALUE ...]
@@ -20,8 +23,10 @@
 #include "cfd/aircraft_tree.hpp"
 #include "cfd/checkpoint.hpp"
 #include "cfd/coupled_flight.hpp"
+#include "cfd/flight_flow_series.hpp"
 #include "flight_case_reader.hpp"
 #include "grid/grid_presets.hpp"
+#include "output_dir.hpp"
 
 namespace {
 
@@ -60,6 +65,7 @@ int main(int argc, char** argv) {
   while (!f.released()) (void)f.step();
 
   cfd::CoupledFlight::StepTimes sum;
+  const mgfv::EulerOperator::ResidualTimes before = f.flow().op().residual_times();
   double wall = 0.0;
   long iterations = 0;
   for (int n = 0; n < steps; ++n) {
@@ -75,11 +81,23 @@ int main(int argc, char** argv) {
     sum.inner += t.inner;
     sum.loads += t.loads;
   }
-  const std::filesystem::path ckpt = std::filesystem::temp_directory_path() / "bench_cfd_flight.ckpt";
-  const auto t0 = std::chrono::steady_clock::now();
+  mgfv::EulerOperator::ResidualTimes parts = f.flow().op().residual_times();
+  parts.add(before, -1.0);
+
+  const std::filesystem::path temp = std::filesystem::temp_directory_path();
+  const std::filesystem::path ckpt = temp / "bench_cfd_flight.ckpt";
+  auto t0 = std::chrono::steady_clock::now();
   cfd::write_checkpoint(ckpt, cfd::Checkpoint{0, f.records(), f.flow_state()});
   const double checkpoint = since(t0);
   std::filesystem::remove(ckpt);
+  double flow_file = 0.0;
+  {
+    const evtol::app::OutputDir out(temp / "bench_cfd_flight_out");  // never committed: removed
+    cfd::FlightFlowSeries series(f);
+    t0 = std::chrono::steady_clock::now();
+    series.write(out, f);
+    flow_file = since(t0);
+  }
 
   const double per_step = wall / steps;
   const auto pct = [&](double x) { return 100.0 * x / wall; };
@@ -88,10 +106,16 @@ int main(int argc, char** argv) {
   std::printf("per flow step %.3f s (%.1f inner iterations), %.0f s of wall time per simulated second\n", per_step,
               static_cast<double>(iterations) / steps, per_step / f.flow_dt_s());
   std::printf("shares: flight loop %.2f %%, grid motion %.2f %%, step geometry %.2f %%, interfaces once %.2f %%, "
-              "disk sources %.2f %%, inner iterations %.2f %% (fluxes, gradients, exchange), loads and footprint "
+              "disk sources %.2f %%, inner iterations %.2f %%, loads and footprint "
               "%.2f %%\n",
               pct(sum.flight), pct(sum.grid_motion), pct(sum.geometry), pct(sum.interfaces), pct(sum.sources),
               pct(sum.inner), pct(sum.loads));
-  std::printf("a checkpoint: %.3f s (%.1f %% of a step)\n", checkpoint, 100.0 * checkpoint / per_step);
+  std::printf("the inner iterations: %ld residuals; primitives %.2f %%, gradients %.2f %%, limiters %.2f %%, own "
+              "faces' fluxes %.2f %%, coupling faces' fluxes (the exchange) %.2f %%, gathering %.2f %%; the updates "
+              "and norms %.2f %%\n",
+              parts.residuals, pct(parts.primitives), pct(parts.gradients), pct(parts.limiters), pct(parts.own_fluxes),
+              pct(parts.coupling_fluxes), pct(parts.gather), pct(sum.inner - parts.total()));
+  std::printf("output: a checkpoint %.3f s (%.1f %% of a step), a flow field (flow/step_N.vtm) %.3f s (%.1f %%)\n",
+              checkpoint, 100.0 * checkpoint / per_step, flow_file, 100.0 * flow_file / per_step);
   return 0;
 }

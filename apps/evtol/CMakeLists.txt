@@ -46,7 +46,7 @@ evtol_warnings(evtol_app_core)
 # The coupled CFD flight: the grid as a domain tree, the domains' motions for a pose of the
 # aircraft. No printing: the app and the tests share it.
 add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp cfd/held_loads.cpp cfd/ground_footprint.cpp
-  cfd/coupled_flight.cpp cfd/checkpoint.cpp cfd/propeller_test.cpp)
+  cfd/coupled_flight.cpp cfd/checkpoint.cpp cfd/propeller_test.cpp cfd/flight_flow_series.cpp)
 target_include_directories(evtol_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_cfd PUBLIC evtol_grid evtol_app_core evtol::sliding PRIVATE fmt::fmt)
 target_compile_features(evtol_cfd PUBLIC cxx_std_20)

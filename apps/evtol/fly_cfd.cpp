@@ -18,6 +18,7 @@
 #include "cfd/aircraft_tree.hpp"
 #include "cfd/checkpoint.hpp"
 #include "cfd/coupled_flight.hpp"
+#include "cfd/flight_flow_series.hpp"
 #include "commands.hpp"
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
@@ -171,21 +172,18 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
-// The flow field of the current pose in SI: one multiblock file per saved step, a block per domain.
+// The flow field of the current pose in SI (one multiblock file per saved step, a block per
+// domain) and the pictures of it.
 class FlowSeries {
  public:
-  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(meshes(f), names(f)) {}
-  void write(const OutputDir& out, const cfd::CoupledFlight& f) {
-    series_.write(out, static_cast<int>(f.steps_done()), f.time_s(), nodes_m(f),
-                  cfd::to_si(f.flow_state(), f.settings().units), f.settings().flow.gas);
-  }
-  void finish(const OutputDir& out) const { series_.write_index(out); }
+  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(f) {}
+  void write(const OutputDir& out, const cfd::CoupledFlight& f) { series_.write(out, f); }
+  void finish(const OutputDir& out) const { series_.finish(out); }
   // The paper's Figs. 10-12 for the current state: figures/flow_<label>_iso.png (|u| = 10 m/s)
   // and figures/flow_<label>_slice.png (the speed through the front port pair's axis).
   void pictures(const OutputDir& out, const cfd::CoupledFlight& f, const std::string& label) {
-    const Eigen::Matrix3Xd x = nodes_m(f);
+    const Eigen::Matrix3Xd x = series_.update(f);
     const double t = f.time_s();
-    series_.update(t, x, cfd::to_si(f.flow_state(), f.settings().units), f.settings().flow.gas);
     // The aircraft's walls at the pose, one list per wall tag, in one pass over the faces.
     const mgfv::SolverTopology& topo = f.flow().grid().topology;
     std::vector<grid::TaggedTriangles> walls;
@@ -222,21 +220,7 @@ class FlowSeries {
   [[nodiscard]] int last_step() const { return series_.last_step(); }
 
  private:
-  // The composite nodes at the current pose, in metres.
-  static Eigen::Matrix3Xd nodes_m(const cfd::CoupledFlight& f) {
-    return f.flow().nodes(cfd::domain_motions(f.layout(), f.pose())) * f.settings().units.length_m;
-  }
-  static std::vector<const mgfv::Mesh*> meshes(const cfd::CoupledFlight& f) {
-    std::vector<const mgfv::Mesh*> m;
-    for (int k = 0; k < f.flow().tree().size(); ++k) m.push_back(&f.flow().tree().domain(k).mesh);
-    return m;
-  }
-  static std::vector<std::string> names(const cfd::CoupledFlight& f) {
-    std::vector<std::string> n;
-    for (int k = 0; k < f.flow().tree().size(); ++k) n.push_back(f.flow().tree().domain(k).name);
-    return n;
-  }
-  flow::VtkSeries series_;
+  cfd::FlightFlowSeries series_;
   int pictures_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "mgfv/euler_operator.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -243,16 +244,19 @@ void EulerOperator::least_squares_gradients() {
   }
 }
 
-void EulerOperator::gradients_and_limiters() {
-  const std::int32_t n = topology_.cells;
-  const auto& t = topology_;
-  const auto& g = geometry_;
-  grad_.setZero(15, n);
-  psi_.setOnes(5, n);
+void EulerOperator::gradients() {
+  grad_.setZero(15, topology_.cells);
   if (!settings_.second_order) return;
   if (settings_.gradient == Gradient::least_squares) least_squares_gradients();
   else green_gauss_gradients();
-  if (settings_.limiter == Limiter::none) return;
+}
+
+void EulerOperator::limiters() {
+  const std::int32_t n = topology_.cells;
+  const auto& t = topology_;
+  const auto& g = geometry_;
+  psi_.setOnes(5, n);
+  if (!settings_.second_order || settings_.limiter == Limiter::none) return;
 
   // Neighbour extremes (0 included) and the limiter, the smallest over the cell's faces.
 #pragma omp parallel for schedule(static)
@@ -322,20 +326,10 @@ Primitive EulerOperator::boundary_state(const Primitive& in, const BoundaryCondi
   return b;
 }
 
-void EulerOperator::residual(const States& q, States& r) {
-  fluxes_ready_ = false;
-  if (has_interface_faces_ && !coupled_) {
-    throw std::logic_error("EulerOperator::residual: the topology has interface faces but no coupling faces were set "
-                           "for this step (set_coupling_faces after begin_step)");
-  }
-  flux_level_primitives(q);
-  gradients_and_limiters();
+void EulerOperator::face_fluxes(std::int32_t begin, std::int32_t end) {
   const auto& t = topology_;
-  const auto& g = geometry_;
-  const std::int32_t n = t.cells, nf = t.faces();
-  face_work_.resize(5, nf);
 #pragma omp parallel for schedule(static)
-  for (std::int32_t f = 0; f < nf; ++f) {
+  for (std::int32_t f = begin; f < end; ++f) {
     if (area_[f] == 0.0) {
       face_work_.col(f).setZero();
       continue;
@@ -354,6 +348,35 @@ void EulerOperator::residual(const States& q, States& r) {
     }
     face_work_.col(f) = (dt_ * area_[f]) * flux;
   }
+}
+
+void EulerOperator::residual(const States& q, States& r) {
+  fluxes_ready_ = false;
+  if (has_interface_faces_ && !coupled_) {
+    throw std::logic_error("EulerOperator::residual: the topology has interface faces but no coupling faces were set "
+                           "for this step (set_coupling_faces after begin_step)");
+  }
+  using Clock = std::chrono::steady_clock;
+  auto mark = Clock::now();
+  const auto lap = [&mark](double& into) {
+    const auto now = Clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  flux_level_primitives(q);
+  lap(times_.primitives);
+  gradients();
+  lap(times_.gradients);
+  limiters();
+  lap(times_.limiters);
+  const auto& t = topology_;
+  const auto& g = geometry_;
+  const std::int32_t n = t.cells, nf = t.faces();
+  face_work_.resize(5, nf);
+  face_fluxes(0, own_faces_);
+  lap(times_.own_fluxes);
+  face_fluxes(own_faces_, nf);
+  lap(times_.coupling_fluxes);
   r.resize(5, n);
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {
@@ -364,6 +387,8 @@ void EulerOperator::residual(const States& q, States& r) {
     }
     r.col(c) = sum / g.volume_new[c] - dt_ * source_.col(c);
   }
+  lap(times_.gather);
+  ++times_.residuals;
   fluxes_ready_ = true;
 }
 

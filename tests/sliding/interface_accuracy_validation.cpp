@@ -93,7 +93,7 @@ mgfv::Mesh merged(const SodMeshes& m) {
   return out;
 }
 
-double sod_across_cylinder(double rate) {
+double sod_across_cylinder(double rate, double sliver_fraction = 0.0) {
   const mgfv::IdealGas gas{};
   SodMeshes m = sod_meshes();
   sliding::DomainTree tree;
@@ -102,7 +102,7 @@ double sod_across_cylinder(double rate) {
                  "interface_parent", "interface_cylinder");
   sliding::TreeConditions bcs(2);
   bcs[0]["wall"] = {mgfv::BoundaryKind::slip_wall, {}};
-  sliding::TreeFlow flow(std::move(tree), bcs, {});
+  sliding::TreeFlow flow(std::move(tree), bcs, {}, sliding::InterfaceSettings{sliver_fraction});
   const auto at = [&](double t) {
     return sliding::RelativeMotions{sliding::RigidMotion{}, sliding::rotation_about(sod_centre, sod_axis, rate * t)};
   };
@@ -143,10 +143,14 @@ TEST_CASE("Sod across a rotating cylinder interface is as accurate as without th
           "[sliding][validation][sod]") {
   const double turning = sod_across_cylinder(2.0 * std::numbers::pi);  // a full turn per unit time
   const double still = sod_across_cylinder(0.0);
+  // The slivers merged (InterfaceSettings): fewer sub-faces, the same accuracy.
+  const double merged = sod_across_cylinder(2.0 * std::numbers::pi, 0.03);
   const double reference = sod_without_interface();
-  INFO("L1 density error: turning " << turning << ", still " << still << ", no interface " << reference);
+  INFO("L1 density error: turning " << turning << ", still " << still << ", turning with slivers merged " << merged
+                                    << ", no interface " << reference);
   CHECK(turning <= 1.1 * reference);
   CHECK(still <= 1.1 * reference);
+  CHECK(merged <= 1.1 * reference);
 }
 
 namespace {

@@ -61,10 +61,14 @@ TEST_CASE("the interfaces couple to the same coupling faces, bit for bit, on one
 }
 
 TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "[sliding][validation]") {
+  // Every overlapping pair a sub-face, or the slivers merged into their neighbours (the closure
+  // still makes every face's sub-faces add up to its 4-D normal).
+  const double sliver_fraction = GENERATE(0.0, 0.03);
   const mgfv::IdealGas gas{};
   const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.5, -0.7).normalized();
   const mgfv::Primitive far{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
-  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, far), {});
+  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, far), {},
+                         sliding::InterfaceSettings{sliver_fraction});
   const double dt = 0.05;
   const Eigen::Vector3d grid_velocity(0.05, 0.02, -0.03);
   const double sphere_rate = 0.4, cylinder_rate = 2.0 * degree / dt;  // the cylinder: 2 degrees per step
@@ -75,6 +79,7 @@ TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "
   inner.relative_drop = 0.0;
   inner.absolute_floor = 0.0;
   double worst = 0.0, worst_closure = 0.0;
+  std::int32_t merged = 0;
   for (int step = 0; step < 200; ++step) {
     flow.begin_step(nested::motions(step * dt, grid_velocity, sphere_rate, cylinder_rate),
                     nested::motions((step + 1) * dt, grid_velocity, sphere_rate, cylinder_rate), dt, q);
@@ -82,11 +87,14 @@ TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "
     worst = std::max(worst, (q - q_inf).cwiseAbs().maxCoeff());
     for (const auto& r : flow.reports()) {
       worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
+      merged += r.merged_slivers;
     }
   }
-  INFO("max |q - q_inf| = " << worst << ", worst closure after the correction " << worst_closure);
+  INFO("sliver fraction " << sliver_fraction << " (" << merged << " pairs merged): max |q - q_inf| = " << worst
+                          << ", worst closure after the correction " << worst_closure);
   CHECK(worst <= 1e-12);
   CHECK(worst_closure <= 1e-12);
+  CHECK((merged > 0) == (sliver_fraction > 0.0));
 }
 
 TEST_CASE("a uniform flow stays uniform where lattice lines split an interface into groups that only touch",
@@ -157,9 +165,10 @@ struct BoxRun {
   double change_mass = 0.0, change_energy = 0.0;
 };
 
-BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps) {
+BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps, double sliver_fraction = 0.0) {
   const mgfv::IdealGas gas{};
-  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::slip_wall, {}), {});
+  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::slip_wall, {}), {},
+                         sliding::InterfaceSettings{sliver_fraction});
   const double dt = 0.05, sphere_rate = 0.5, cylinder_rate = 2.0 * degree / dt;
   const Eigen::Vector3d still = Eigen::Vector3d::Zero();
   flow.begin_step(nested::motions(0.0, still, sphere_rate, cylinder_rate),
@@ -202,8 +211,9 @@ TEST_CASE("in a closed box with turning domains the totals change only by the re
           "[sliding][validation]") {
   mgfv::DualTimeSettings inner;
   inner.max_iterations = 5;  // deliberately unconverged: the identity must hold anyway
-  const BoxRun run = closed_box(inner, 200);
-  INFO("identity: mass " << run.identity_mass << ", energy " << run.identity_energy << "; change: mass "
+  const double sliver_fraction = GENERATE(0.0, 0.03);  // with the slivers merged too
+  const BoxRun run = closed_box(inner, 200, sliver_fraction);
+  INFO("sliver fraction " << sliver_fraction << "; identity: mass " << run.identity_mass << ", energy " << run.identity_energy << "; change: mass "
                          << run.change_mass << ", energy " << run.change_energy);
   CHECK(run.identity_mass <= 1e-12);
   CHECK(run.identity_energy <= 1e-12);

@@ -150,10 +150,37 @@ class EulerOperator {
   /// Bytes held by the operator for its mesh data, geometry and work arrays (not the caller's states).
   [[nodiscard]] std::size_t bytes() const;
 
+  /// Wall-clock seconds spent in residual() since construction or reset_residual_times(), by
+  /// part, for benchmarks: the flux-level primitives, the gradients, the limiters, the fluxes of
+  /// the mesh's own faces, those of the coupling faces (the sliding interfaces' exchange) and
+  /// the cells' gathering of the fluxes. A handful of clock reads per residual.
+  struct ResidualTimes {
+    double primitives = 0.0, gradients = 0.0, limiters = 0.0, own_fluxes = 0.0, coupling_fluxes = 0.0, gather = 0.0;
+    long residuals = 0;
+    [[nodiscard]] double total() const {
+      return primitives + gradients + limiters + own_fluxes + coupling_fluxes + gather;
+    }
+    /// Adds (sign 1) or takes away (sign -1) another tally, part by part.
+    ResidualTimes& add(const ResidualTimes& o, double sign = 1.0) {
+      primitives += sign * o.primitives;
+      gradients += sign * o.gradients;
+      limiters += sign * o.limiters;
+      own_fluxes += sign * o.own_fluxes;
+      coupling_fluxes += sign * o.coupling_fluxes;
+      gather += sign * o.gather;
+      residuals += sign > 0.0 ? o.residuals : -o.residuals;
+      return *this;
+    }
+  };
+  [[nodiscard]] const ResidualTimes& residual_times() const { return times_; }
+  void reset_residual_times() { times_ = {}; }
+
  private:
   void drop_coupling_faces();
   void flux_level_primitives(const States& q);
-  void gradients_and_limiters();
+  void gradients();
+  void limiters();
+  void face_fluxes(std::int32_t begin, std::int32_t end);
   void green_gauss_gradients();
   void least_squares_gradients();
   [[nodiscard]] Primitive reconstruct(std::int32_t cell, std::int32_t face) const;
@@ -181,6 +208,7 @@ class EulerOperator {
   bool fluxes_ready_ = false;  // face_work_ holds the fluxes of the last residual()
   Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
   Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
+  ResidualTimes times_;
 };
 
 }  // namespace mgfv
