@@ -2,7 +2,8 @@
 // Leer recast, Roe) on a jittered tetrahedral box of about a million cells, on 1 and 2 threads;
 // also one dual-time inner iteration of each scheme (Runge-Kutta: two residuals and the pseudo
 // time steps; LU-SGS: one residual and its update, 16 sweep blocks), and the bytes per cell that
-// the operator and the two state arrays hold (LU-SGS adds its own, printed apart).
+// the operator and the two state arrays hold (LU-SGS adds its own, printed apart), and the
+// residual's parts (EulerOperator::residual_times).
 // Usage: bench_residual [cells per edge of the cube box, default 55 -> 998 250 tetrahedra] [repetitions]
 #include <omp.h>
 
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     op.residual(q, r);  // warm up
+    op.reset_residual_times();
     double best = 1e30, best_inner = 1e30, best_lu = 1e30;
     for (int k = 0; k < reps; ++k) {
       t0 = now();
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
     std::printf("%d thread(s): residual %.3f us/cell (%.3f s); inner iteration %.3f us/cell (Runge-Kutta), "
                 "%.3f us/cell (LU-SGS)\n",
                 threads, 1e6 * best / cells, best, 1e6 * best_inner / cells, 1e6 * best_lu / cells);
+    const mgfv::EulerOperator::ResidualTimes& parts = op.residual_times();
+    const auto pct = [&](double x) { return 100.0 * x / parts.total(); };
+    std::printf("  the residual's parts (all %ld residuals): primitives %.1f %%, gradients %.1f %%, limiters %.1f %%, "
+                "fluxes %.1f %%, gathering %.1f %%\n",
+                parts.residuals, pct(parts.primitives), pct(parts.gradients), pct(parts.limiters),
+                pct(parts.own_fluxes + parts.coupling_fluxes), pct(parts.gather));
   }
   const double bytes = static_cast<double>(op.bytes() + 2 * q.size() * sizeof(double));
   std::printf("solver state: %.0f bytes/cell (operator: mesh topology, step geometry, work arrays; plus q and R)\n",

@@ -259,6 +259,9 @@ void EulerOperator::limiters() {
   if (!settings_.second_order || settings_.limiter == Limiter::none) return;
 
   // Neighbour extremes (0 included) and the limiter, the smallest over the cell's faces.
+  const Limiter limiter = settings_.limiter;
+  const bool by_ratio = limits_by_ratio(limiter);
+  const double k3 = std::pow(settings_.venkatakrishnan_k, 3.0);
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {
     Vec5 dmax = Vec5::Zero(), dmin = Vec5::Zero();
@@ -271,14 +274,30 @@ void EulerOperator::limiters() {
       dmax = dmax.cwiseMax(d);
       dmin = dmin.cwiseMin(d);
     }
-    const double dx = std::cbrt(g.volume_half[c]);
-    const double eps2 = std::pow(settings_.venkatakrishnan_k * dx, 3.0);
-    for (std::int32_t k = begin; k < end; ++k) {
-      const std::int32_t f = t.cell_faces[k];
+    const auto increment = [&](std::int32_t f) -> Vec5 {  // delta2 of the five variables at face f
       const Eigen::Vector3d r = g.face_centre.col(f) - g.cell_centre.col(c);
+      return grad_.block<5, 1>(0, c) * r.x() + grad_.block<5, 1>(5, c) * r.y() + grad_.block<5, 1>(10, c) * r.z();
+    };
+    if (by_ratio) {
+      // The smallest r of each sign of delta2 is at the face with the largest |delta2| (the file
+      // comment of limiters.hpp); no face of a sign: nothing to limit on that side.
+      Vec5 up = Vec5::Zero(), down = Vec5::Zero();
+      for (std::int32_t k = begin; k < end; ++k) {
+        const Vec5 d2 = increment(t.cell_faces[k]);
+        up = up.cwiseMax(d2);
+        down = down.cwiseMin(d2);
+      }
       for (int v = 0; v < 5; ++v) {
-        const double d2 = grad_(v, c) * r.x() + grad_(5 + v, c) * r.y() + grad_(10 + v, c) * r.z();
-        psi_(v, c) = std::min(psi_(v, c), limiter_value(settings_.limiter, d2, dmax[v], dmin[v], eps2));
+        double psi = 1.0;
+        if (up[v] > 0.0) psi = std::min(psi, ratio_limiter_value(limiter, dmax[v] / up[v]));
+        if (down[v] < 0.0) psi = std::min(psi, ratio_limiter_value(limiter, dmin[v] / down[v]));
+        psi_(v, c) = psi;
+      }
+    } else {
+      const double eps2 = k3 * g.volume_half[c];  // (K dx)^3 with dx the cube root of the volume
+      for (std::int32_t k = begin; k < end; ++k) {
+        const Vec5 d2 = increment(t.cell_faces[k]);
+        for (int v = 0; v < 5; ++v) psi_(v, c) = std::min(psi_(v, c), limiter_value(limiter, d2[v], dmax[v], dmin[v], eps2));
       }
     }
   }

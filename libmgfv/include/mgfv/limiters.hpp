@@ -21,11 +21,30 @@
 // - none: psi = 1.
 // delta2 == 0 gives psi = 1 for every limiter (nothing to limit). Inputs that break
 // delta_max >= 0 >= delta_min are not diagnosed; psi is still kept in [0, 1].
+// Barth-Jespersen and the van Leer recast are functions of r alone that do not decrease with
+// r (limits_by_ratio), so the minimum over a cell's faces is their value at the smallest r,
+// which for each sign of delta2 belongs to the face with the largest |delta2|: the operator
+// needs two divisions per cell and variable instead of one per face.
 #include <algorithm>
 
 namespace mgfv {
 
 enum class Limiter { none, barth_jespersen, venkatakrishnan, van_leer_recast };
+
+/// Whether psi is a function of r alone that does not decrease with r (see the file comment).
+[[nodiscard]] constexpr bool limits_by_ratio(Limiter limiter) { return limiter != Limiter::venkatakrishnan; }
+
+/// psi of the ratio r (negative r counts as 0) for a limiter that limits_by_ratio.
+[[nodiscard]] inline double ratio_limiter_value(Limiter limiter, double r) {
+  r = std::max(0.0, r);
+  switch (limiter) {
+    case Limiter::barth_jespersen: return std::min(r, 1.0);
+    case Limiter::van_leer_recast: return r < 2.0 ? 0.25 * r * (4.0 - r) : 1.0;
+    case Limiter::venkatakrishnan:
+    case Limiter::none: break;
+  }
+  return 1.0;
+}
 
 /// The limiter value psi in [0, 1] for one face of a cell (see the file comment).
 [[nodiscard]] inline double limiter_value(Limiter limiter, double delta2, double delta_max,
@@ -36,17 +55,14 @@ enum class Limiter { none, barth_jespersen, venkatakrishnan, van_leer_recast };
   const double bound = delta2 > 0.0 ? delta_max : delta_min;
   switch (limiter) {
     case Limiter::barth_jespersen:
-      return std::clamp(bound / delta2, 0.0, 1.0);
+    case Limiter::van_leer_recast:
+      return ratio_limiter_value(limiter, bound / delta2);
     case Limiter::venkatakrishnan: {
       // bound and delta2 have the same sign (or bound = 0): both brackets are >= 0 and the
       // denominator is > 0. Dividing numerator and denominator by delta2 once is exact algebra.
       const double num = bound * bound + eps2 + 2.0 * delta2 * bound;
       const double den = bound * bound + 2.0 * delta2 * delta2 + bound * delta2 + eps2;
       return std::clamp(num / den, 0.0, 1.0);
-    }
-    case Limiter::van_leer_recast: {
-      const double r = std::max(0.0, bound / delta2);
-      return r < 2.0 ? 0.25 * r * (4.0 - r) : 1.0;
     }
     case Limiter::none:
       break;
