@@ -62,9 +62,11 @@ struct CfdSettings {
   mgfv::DiskLoading loading = mgfv::DiskLoading::linear;
   double disk_thickness_m = 0.2;
   bool swirl = true;
-  // The sliding interfaces: with a sliver fraction > 0, face pairs that overlap in less than this
-  // fraction of the smaller face get no sub-face of their own (sliding::InterfaceSettings).
-  sliding::InterfaceSettings interfaces;
+  // The sliding interfaces: face pairs that overlap in less than 3 % of the smaller face get no
+  // sub-face of their own (sliding::InterfaceSettings): a third fewer coupling faces at every
+  // residual, both sides still closing exactly; the wall loads stay within 2 % of the weight of
+  // a reference that keeps every overlap (cfd_coupled_slow_tests).
+  sliding::InterfaceSettings interfaces{0.03};
   // The ground footprint: where the ground-level wind reaches this speed.
   double footprint_speed_mps = 10.0;
 };
