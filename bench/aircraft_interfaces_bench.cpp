@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   double motion = 0.0, geometry_s = 0.0, interfaces = 0.0, solve = 0.0;
   double share = 0.0;  // the coupling faces' share of all faces, mean over the steps
   std::int32_t own = 0, coupling = 0;
-  mgfv::EulerOperator::ResidualTimes parts;
+  flow.op().reset_residual_times();  // only the inner loops call residual() from here on
   for (int s = 0; s < steps; ++s) {
     const auto before = evtol::cfd::domain_motions(layout, pose);
     pose.centre_of_mass_m.y() += 0.01;
@@ -75,15 +75,14 @@ int main(int argc, char** argv) {
     motion += flow.last_times().grid_motion;
     geometry_s += flow.last_times().geometry;
     interfaces += flow.last_times().interfaces;
-    flow.op().reset_residual_times();
     const auto t0 = std::chrono::steady_clock::now();
     (void)mgfv::solve_step(flow.op(), q, inner);
     solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    parts.add(flow.op().residual_times());
     own = flow.op().own_faces();
     coupling = flow.op().topology().faces() - own;
     share += static_cast<double>(coupling) / (own + coupling) / steps;
   }
+  const mgfv::EulerOperator::ResidualTimes& parts = flow.op().residual_times();
   const double step = (motion + geometry_s + interfaces + solve) / steps;
   const double updates = solve - parts.total();  // LU-SGS and the residual norms
   const double face_loops = parts.gradients + parts.limiters + parts.gather + updates;

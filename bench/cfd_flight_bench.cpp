@@ -81,8 +81,7 @@ int main(int argc, char** argv) {
     sum.inner += t.inner;
     sum.loads += t.loads;
   }
-  mgfv::EulerOperator::ResidualTimes parts = f.flow().op().residual_times();
-  parts.add(before, -1.0);
+  const mgfv::EulerOperator::ResidualTimes parts = f.flow().op().residual_times() - before;
 
   const std::filesystem::path temp = std::filesystem::temp_directory_path();
   const std::filesystem::path ckpt = temp / "bench_cfd_flight.ckpt";

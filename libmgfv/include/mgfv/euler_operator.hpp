@@ -160,16 +160,10 @@ class EulerOperator {
     [[nodiscard]] double total() const {
       return primitives + gradients + limiters + own_fluxes + coupling_fluxes + gather;
     }
-    /// Adds (sign 1) or takes away (sign -1) another tally, part by part.
-    ResidualTimes& add(const ResidualTimes& o, double sign = 1.0) {
-      primitives += sign * o.primitives;
-      gradients += sign * o.gradients;
-      limiters += sign * o.limiters;
-      own_fluxes += sign * o.own_fluxes;
-      coupling_fluxes += sign * o.coupling_fluxes;
-      gather += sign * o.gather;
-      residuals += sign > 0.0 ? o.residuals : -o.residuals;
-      return *this;
+    /// The time spent between two readings, part by part.
+    [[nodiscard]] ResidualTimes operator-(const ResidualTimes& o) const {
+      return {primitives - o.primitives, gradients - o.gradients, limiters - o.limiters, own_fluxes - o.own_fluxes,
+              coupling_fluxes - o.coupling_fluxes, gather - o.gather, residuals - o.residuals};
     }
   };
   [[nodiscard]] const ResidualTimes& residual_times() const { return times_; }
