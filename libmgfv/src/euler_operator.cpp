@@ -413,15 +413,20 @@ void EulerOperator::residual(const States& q, States& r) {
 
 void EulerOperator::face_wave_speeds(const States& q, std::vector<double>& speed) const {
   const auto& t = topology_;
-  const std::int32_t nf = t.faces();
-  const auto prim = [&](std::int32_t c) { return settings_.gas.primitive(flux_level_state(q, c)); };
+  const std::int32_t n = t.cells, nf = t.faces();
+  // Each cell's share once (a division and three square roots), not once per face side.
+  wave_states_.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (std::int32_t c = 0; c < n; ++c) {
+    wave_states_[c] = wave_state(settings_.gas, settings_.gas.primitive(flux_level_state(q, c)));
+  }
   speed.assign(static_cast<std::size_t>(nf), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int32_t f = 0; f < nf; ++f) {
     if (area_[f] == 0.0) continue;
     const std::int32_t o = t.owner[f], nb = t.neighbour[f];
-    const Primitive wo = prim(o);
-    speed[f] = max_wave_speed(settings_.gas, wo, nb >= 0 ? prim(nb) : wo, unit_.col(f), vgn_[f]) * area_[f];
+    const WaveState& wo = wave_states_[o];
+    speed[f] = max_wave_speed(settings_.gas, wo, nb >= 0 ? wave_states_[nb] : wo, unit_.col(f), vgn_[f]) * area_[f];
   }
 }
 
@@ -460,7 +465,7 @@ std::size_t EulerOperator::bytes() const {
   return vec(t.owner) + vec(t.neighbour) + vec(t.boundary_tag) + vec(t.tri_offset) + vec(t.tris) +
          vec(t.cell_reference_node) + vec(t.cell_face_offset) + vec(t.cell_faces) + mat(g.mean_area) + vec(g.swept) +
          mat(g.face_centre) + vec(g.volume_old) + vec(g.volume_new) + vec(g.volume_half) + mat(g.cell_centre) +
-         vec(area_) + vec(vgn_) + mat(unit_) + mat(q_old_) + mat(source_) + mat(w_) + mat(face_work_) + mat(grad_) +
+         vec(area_) + vec(vgn_) + vec(wave_states_) + mat(unit_) + mat(q_old_) + mat(source_) + mat(w_) + mat(face_work_) + mat(grad_) +
          mat(psi_);
 }
 

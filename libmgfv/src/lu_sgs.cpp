@@ -8,15 +8,27 @@ namespace {
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 
-// F·n - v_gn q of a conserved state (ideal_gas.hpp's moving_normal_flux, from q directly).
-inline Vec5 normal_flux(double gamma_minus_1, const Vec5& q, const Eigen::Vector3d& n, double vgn) {
-  const Eigen::Vector3d u = q.segment<3>(1) / q[0];
-  const double p = gamma_minus_1 * (q[4] - 0.5 * q[0] * u.squaredNorm());
+// F·n - v_gn q of a conserved state q with velocity u and pressure p.
+inline Vec5 normal_flux(const Vec5& q, const Eigen::Vector3d& u, double p, const Eigen::Vector3d& n, double vgn) {
   const double un = u.dot(n);
   Vec5 f = (un - vgn) * q;
   f.segment<3>(1) += p * n;
   f[4] += p * un;
   return f;
+}
+
+// u and p of a conserved state (ideal_gas.hpp's primitive, from q directly).
+inline Eigen::Vector4d velocity_pressure(double gamma_minus_1, const Vec5& q) {
+  const Eigen::Vector3d u = q.segment<3>(1) / q[0];
+  Eigen::Vector4d up;
+  up << u, gamma_minus_1 * (q[4] - 0.5 * q[0] * u.squaredNorm());
+  return up;
+}
+
+// The same from q alone (ideal_gas.hpp's moving_normal_flux, from q directly).
+inline Vec5 normal_flux(double gamma_minus_1, const Vec5& q, const Eigen::Vector3d& n, double vgn) {
+  const Eigen::Vector4d up = velocity_pressure(gamma_minus_1, q);
+  return normal_flux(q, up.head<3>(), up[3], n, vgn);
 }
 
 }  // namespace
@@ -42,9 +54,12 @@ void LuSgs::prepare(const EulerOperator& op, const States& q, double cfl) {
   level_.resize(5, n);
   diagonal_.resize(static_cast<std::size_t>(n));
   pseudo_.resize(static_cast<std::size_t>(n));
+  level_velocity_pressure_.resize(4, n);
+  const double gm1 = op.settings().gas.gamma - 1.0;
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {
     level_.col(c) = op.flux_level_state(q, c);
+    level_velocity_pressure_.col(c) = velocity_pressure(gm1, level_.col(c));
     double sum = 0.0;
     for (std::int32_t k = t.cell_face_offset[c]; k < t.cell_face_offset[c + 1]; ++k) sum += speed_[t.cell_faces[k]];
     const double sigma = dt * sum / g.volume_new[c];
@@ -70,7 +85,8 @@ void LuSgs::apply(const States& rhs, States& out) const {
     const Eigen::Vector3d nn = s * unit.col(f);
     const double vg = s * vgn[f];
     const Vec5 qj = level_.col(j);
-    const Vec5 flux_change = normal_flux(gm1, qj + theta * x, nn, vg) - normal_flux(gm1, qj, nn, vg);
+    const Eigen::Vector4d up = level_velocity_pressure_.col(j);
+    const Vec5 flux_change = normal_flux(gm1, qj + theta * x, nn, vg) - normal_flux(qj, up.head<3>(), up[3], nn, vg);
     return (0.5 * dt / g.volume_new[c]) * (area[f] * flux_change - theta * speed_[f] * x);
   };
 
@@ -109,7 +125,7 @@ void LuSgs::apply(const States& rhs, States& out) const {
 
 std::size_t LuSgs::bytes() const {
   return (speed_.capacity() + diagonal_.capacity() + pseudo_.capacity()) * sizeof(double) +
-         static_cast<std::size_t>(level_.size()) * sizeof(double);
+         static_cast<std::size_t>(level_.size() + level_velocity_pressure_.size()) * sizeof(double);
 }
 
 }  // namespace mgfv

@@ -202,6 +202,8 @@ class EulerOperator {
   bool fluxes_ready_ = false;  // face_work_ holds the fluxes of the last residual()
   Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
   Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
+  // face_wave_speeds' per-cell parts (scratch, reused from call to call).
+  mutable std::vector<WaveState> wave_states_;
   ResidualTimes times_;
 };
 

@@ -43,7 +43,7 @@ class LuSgs {
   /// Per cell, the pseudo-time term Δt/Δτ = (Δt / V) Σ_f λ_f |S̄_f| / cfl of the last prepare().
   [[nodiscard]] const std::vector<double>& pseudo_term() const { return pseudo_; }
   /// Bytes held for the last prepare(): per face the wave speed, per cell the diagonal, the
-  /// pseudo term and the state at the flux level.
+  /// pseudo term and the state at the flux level with its velocity and pressure.
   [[nodiscard]] std::size_t bytes() const;
 
  private:
@@ -51,6 +51,7 @@ class LuSgs {
   const EulerOperator* op_ = nullptr;
   std::vector<double> speed_, diagonal_, pseudo_;
   States level_;  // q^n + θ (q - q^n)
+  Eigen::Matrix<double, 4, Eigen::Dynamic> level_velocity_pressure_;  // its u and p, once per cell
 };
 
 }  // namespace mgfv

@@ -108,16 +108,41 @@ struct RoeAverage {
                 gas.moving_normal_flux(right, n, grid_normal_speed) - d);
 }
 
+/// What max_wave_speed needs of one side, computed once per cell where many faces share it:
+/// the primitives, sqrt(rho), p / sqrt(rho) and the speed of sound (the same operations as
+/// roe_average and IdealGas::sound_speed, so the speeds are the same to the bit).
+struct WaveState {
+  Primitive w;
+  double s = 0.0;
+  double p_over_s = 0.0;
+  double c = 0.0;
+};
+
+[[nodiscard]] inline WaveState wave_state(const IdealGas& gas, const Primitive& w) {
+  const double s = std::sqrt(w.rho);
+  return WaveState{w, s, w.p / s, gas.sound_speed(w)};
+}
+
 /// Largest |eigenvalue| |u.n - v_gn| + c of the Roe-averaged state and of either side
-/// (for local pseudo time steps).
-[[nodiscard]] inline double max_wave_speed(const IdealGas& gas, const Primitive& left,
-                                           const Primitive& right, const Eigen::Vector3d& n,
-                                           double grid_normal_speed) {
-  const RoeAverage a = roe_average(gas, left, right);
-  const double roe = std::abs(a.u.dot(n) - grid_normal_speed) + a.c;
-  const double l = std::abs(left.u.dot(n) - grid_normal_speed) + gas.sound_speed(left);
-  const double r = std::abs(right.u.dot(n) - grid_normal_speed) + gas.sound_speed(right);
+/// (for local pseudo time steps and the implicit inner iterations).
+[[nodiscard]] inline double max_wave_speed(const IdealGas& gas, const WaveState& left, const WaveState& right,
+                                           const Eigen::Vector3d& n, double grid_normal_speed) {
+  // roe_average's u~ and c~ from the cached parts.
+  const double inv = 1.0 / (left.s + right.s);
+  const double wl = left.s * inv;
+  const double wr = right.s * inv;
+  const Eigen::Vector3d u = wl * left.w.u + wr * right.w.u;
+  const double c2 = gas.gamma * (left.p_over_s + right.p_over_s) * inv +
+                    0.5 * (gas.gamma - 1.0) * wl * wr * (right.w.u - left.w.u).squaredNorm();
+  const double roe = std::abs(u.dot(n) - grid_normal_speed) + std::sqrt(c2);
+  const double l = std::abs(left.w.u.dot(n) - grid_normal_speed) + left.c;
+  const double r = std::abs(right.w.u.dot(n) - grid_normal_speed) + right.c;
   return std::max(roe, std::max(l, r));
+}
+
+[[nodiscard]] inline double max_wave_speed(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                           const Eigen::Vector3d& n, double grid_normal_speed) {
+  return max_wave_speed(gas, wave_state(gas, left), wave_state(gas, right), n, grid_normal_speed);
 }
 
 }  // namespace mgfv
