@@ -57,6 +57,21 @@ set_tests_properties("cli: fly --aero disk restarts from its checkpoint" PROPERT
                      FIXTURES_SETUP fly_disk_restart)
 set_tests_properties("cli: fly --aero disk restart has the same history" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED "fly_disk;fly_disk_restart")
+# The run above continued from its last checkpoint to a later end: the same history as a run
+# flown there at once (the end time is not part of a checkpoint's fingerprint).
+evtol_cli_test("fly --aero disk flies a longer run" CODE 0 OUT ${_work}/fly-disk-long FILES history.csv
+               ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.026 --out ${_work}/fly-disk-long)
+evtol_cli_test("fly --aero disk continues a run past its end" CODE 0 OUT ${_work}/fly-disk-extended
+               FILES history.csv REGEX "restarted from .*step_00000010"
+               ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.026 --restart ${_work}/fly-disk-checkpoints
+                    --checkpoints ${_work}/fly-disk-extended-checkpoints --out ${_work}/fly-disk-extended)
+add_test(NAME "cli: fly --aero disk continued past its end has the history of the longer run"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${_work}/fly-disk-long/history.csv ${_work}/fly-disk-extended/history.csv)
+set_tests_properties("cli: fly --aero disk flies a longer run" PROPERTIES FIXTURES_SETUP fly_disk_long)
+set_tests_properties("cli: fly --aero disk continues a run past its end" PROPERTIES
+                     FIXTURES_REQUIRED fly_disk FIXTURES_SETUP fly_disk_extended)
+set_tests_properties("cli: fly --aero disk continued past its end has the history of the longer run" PROPERTIES
+                     LABELS unit FIXTURES_REQUIRED "fly_disk_long;fly_disk_extended")
 evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT ${_work}/fly-disk-other
                REGEX "another case, grid or setting"
                ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=29 --restart ${_work}/fly-disk-checkpoints
