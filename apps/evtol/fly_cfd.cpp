@@ -118,6 +118,11 @@ struct RunRecord {
   std::filesystem::path grid_dir;
 };
 
+// The simulated time this run solved the flow for, from its restart on.
+double flown_s(const cfd::CoupledFlight& f, const RunRecord& run) {
+  return static_cast<double>(f.steps_done() - run.restarted_from) * f.flow_dt_s();
+}
+
 void write_cfd_summary(const std::string& name, const std::string& aero, const cfd::CoupledFlight& f,
                        const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
                        const std::filesystem::path& path) {
@@ -137,7 +142,11 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("restarted_from_step").value(static_cast<long long>(run.restarted_from));
   const double simulated = static_cast<double>(f.steps_done()) * f.flow_dt_s();
   j.key("simulated_s").value(simulated);
-  j.key("wall_time_s_per_simulated_s").value(simulated > 0.0 ? run.wall_time_s / simulated : 0.0);
+  // The cost of what this run flew: a restarted run replays its first steps from the checkpoint's
+  // records without solving the flow, so they do not count.
+  const double flown = flown_s(f, run);
+  j.key("simulated_s_this_run").value(flown);
+  j.key("wall_time_s_per_simulated_s").value(flown > 0.0 ? run.wall_time_s / flown : 0.0);
   long long iterations = 0, evaluations = 0;
   int max_iterations = 0, capped = 0;
   double worst_drop = 0.0;
@@ -401,9 +410,10 @@ int run_fly_cfd(const FlyOptions& options) {
   write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
   write_figures({NamedHistory{name, &all}}, out);
   out.commit();
-  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time ({:.0f} s per simulated second)\n", name,
-             options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s,
-             run.wall_time_s / std::max(1e-9, static_cast<double>(f.steps_done()) * f.flow_dt_s()));
+  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s "
+             "({:.0f} s per simulated second)\n",
+             name, options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, flown_s(f, run),
+             run.wall_time_s / std::max(1e-9, flown_s(f, run)));
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
              max_footprint(f.records()));
   fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),

@@ -61,8 +61,9 @@ set_tests_properties("cli: fly --aero disk restart has the same history" PROPERT
 # flown there at once (the end time is not part of a checkpoint's fingerprint).
 evtol_cli_test("fly --aero disk flies a longer run" CODE 0 OUT ${_work}/fly-disk-long FILES history.csv
                ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.026 --out ${_work}/fly-disk-long)
+# Its cost per simulated second counts only the steps it solved (5 of 2 ms), not the replayed ones.
 evtol_cli_test("fly --aero disk continues a run past its end" CODE 0 OUT ${_work}/fly-disk-extended
-               FILES history.csv REGEX "restarted from .*step_00000010"
+               FILES history.csv REGEX "of wall time for 0\\.010 simulated s.*restarted from .*step_00000010"
                ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.026 --restart ${_work}/fly-disk-checkpoints
                     --checkpoints ${_work}/fly-disk-extended-checkpoints --out ${_work}/fly-disk-extended)
 add_test(NAME "cli: fly --aero disk continued past its end has the history of the longer run"
