@@ -11,14 +11,15 @@
 
 namespace evtol::app {
 
-void require_display(std::string_view command) {
+HeldDisplay::~HeldDisplay() {
+  if (display_ != nullptr) XCloseDisplay(static_cast<Display*>(display_));
+}
+
+HeldDisplay require_display(std::string_view command) {
   const char* name = std::getenv("DISPLAY");
   const bool set = name != nullptr && *name != '\0';
   if (set) {
-    if (Display* d = XOpenDisplay(nullptr)) {
-      XCloseDisplay(d);
-      return;
-    }
+    if (Display* d = XOpenDisplay(nullptr)) return HeldDisplay(d);
   }
   throw std::runtime_error(fmt::format(
       "evtol {}: no X server to draw the figures with ({}); run it as `xvfb-run -a evtol {} ...` (package xvfb) or "

@@ -267,7 +267,7 @@ int run_fly_cfd(const FlyOptions& options) {
     }
   }();
   const grid::GridLayout layout = case_layout(m, c.source());
-  require_display("fly");
+  const HeldDisplay display = require_display("fly");
 
   OutputDir out(options.out_dir);
   RunRecord run;

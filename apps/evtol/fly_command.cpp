@@ -283,7 +283,7 @@ int run_fly(const FlyOptions& options) {
       if (cases[k].name == cases[i].name) throw CaseError("two cases share the name '" + cases[i].name + "'");
     }
   }
-  require_display("fly");
+  const HeldDisplay display = require_display("fly");
   for (const FlownCase& f : cases) {
     log_aircraft(f);
     warn_unreachable_yaw(f);

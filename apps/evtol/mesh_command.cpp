@@ -141,7 +141,7 @@ int run_mesh(const MeshOptions& options) {
                                  : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
   c.apply_overrides(options.overrides);
   const MeshCase m = read_mesh_case(c);
-  require_display("mesh");
+  const HeldDisplay display = require_display("mesh");
   const auto preset = grid::parse_preset(options.preset);
   const auto mode = grid::parse_aero_mode(options.aero);
   if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));

@@ -118,7 +118,7 @@ int run_propcal(const PropcalOptions& options) {
   } catch (const grid::GridError& e) {
     throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
   }
-  require_display("propcal");
+  const HeldDisplay display = require_display("propcal");
 
   OutputDir out(options.out_dir);
   const std::filesystem::path grid_dir = out.file("grid/prop.msh").parent_path();

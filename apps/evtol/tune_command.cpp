@@ -85,7 +85,7 @@ int run_tune(const CommandOptions& options) {
                                  : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
   c.apply_overrides(options.overrides);
   flight::FlightCase fc = read_flight_case(c);
-  require_display("tune");
+  const HeldDisplay display = require_display("tune");
   fc.gains = flight::GainSource::tuned;  // tuning is what this command is for
   spdlog::info("case: {}", c.source());
   const flight::PreparedFlight p = [&] {
