@@ -37,15 +37,17 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// What must match between a run and a checkpoint it restarts from: the grid, the mode, the
-// time line and every setting that changes the numbers. Not the end time: nothing before the end
+// What must match between a run and a checkpoint it restarts from: the grid and its cell order
+// (reverse Cuthill–McKee since the flight renumbers its domains; "rcm" refuses the checkpoints
+// of the builds before, in gmsh's order), the mode, the time line and every setting that changes
+// the numbers. Not the end time: nothing before the end
 // depends on it, so a checkpoint can be continued to a later end (or an earlier one, if it is not
 // past it).
 std::uint64_t fingerprint(const cfd::CoupledFlight& f, const flight::FlightCase& c, const flight::PreparedFlight& p) {
   const cfd::CfdSettings& s = f.settings();
   const auto& g = p.settings.controller.gains;
   const std::string text = fmt::format(
-      "{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}|{:a}",
+      "rcm|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}|{:a}",
       grid::to_string(f.mode()), f.cells(), f.flow_dt_s(), f.spinup_steps(), s.sub_iterations,
       s.relaxation, s.inner.cfl, s.inner.relative_drop, s.inner.absolute_floor, s.inner.max_iterations,
       s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),

@@ -14,6 +14,8 @@
 #include "flight/aircraft_geometry.hpp"
 #include "grid/aircraft_grid.hpp"
 #include "grid/grid_presets.hpp"
+#include "gmsh_mesh_reader.hpp"
+#include "mgfv/renumbering.hpp"
 #include "mgfv/dual_time.hpp"
 #include "sliding/tree_flow.hpp"
 
@@ -74,4 +76,25 @@ TEST_CASE("the aircraft's interfaces close while the rotors spin", "[cfd][tree]"
   INFO("worst closure " << worst_closure << "; interfaces with one-sided walls: " << props_with_walls);
   CHECK(worst_closure <= 1e-12);
   CHECK(props_with_walls == 8);  // the eight annular interfaces, not the middle's or the body's
+}
+
+// The flight sweeps its cells in index order (LU-SGS, in contiguous blocks), and gmsh numbers a
+// domain's cells in no order a sweep can use: read for a flight, each domain comes in reverse
+// Cuthill–McKee order, its bandwidth (the largest index gap across a face) no larger than
+// gmsh's and, in the body domain, which holds half the cells, several times smaller.
+TEST_CASE("the flight reads each domain with its cells in reverse Cuthill-McKee order", "[cfd][tree]") {
+  const grid::GridLayout layout = default_layout();
+  const std::filesystem::path dir = std::filesystem::path(EVTOL_CFD_TEST_DIR) / "tiny_disk_order";
+  (void)grid::build_grid(layout, grid::preset_sizes(grid::Preset::tiny), grid::AeroMode::disk, dir);
+  for (int k = 0; k < grid::kDomainCount; ++k) {
+    const std::filesystem::path file = dir / (grid::domain_name(k) + ".msh");
+    mgfv::Mesh as_written = evtol::app::read_gmsh_mesh(file);
+    as_written.build_faces();
+    mgfv::Mesh as_read = cfd::read_scaled(file, layout.length_scale_m);
+    if (!as_read.faces_built()) as_read.build_faces();
+    INFO(grid::domain_name(k));
+    REQUIRE(as_read.num_cells() == as_written.num_cells());
+    CHECK(mgfv::cell_bandwidth(as_read) <= mgfv::cell_bandwidth(as_written));
+    if (k == grid::kBody) CHECK(4 * mgfv::cell_bandwidth(as_read) < mgfv::cell_bandwidth(as_written));
+  }
 }

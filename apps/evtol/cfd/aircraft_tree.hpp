@@ -10,7 +10,8 @@
 
 namespace evtol::cfd {
 
-/// A domain file of a grid (metres) in the flow solver's units (coordinates over L). Throws
+/// A domain file of a grid (metres) in the flow solver's units (coordinates over L), its cells
+/// renumbered by reverse Cuthill–McKee (mgfv/renumbering.hpp; faces built). Throws
 /// std::runtime_error naming the file for a file that cannot be read.
 [[nodiscard]] mgfv::Mesh read_scaled(const std::filesystem::path& file, double length_m);
 

@@ -46,9 +46,11 @@ struct CfdSettings {
   int sub_iterations = 1;
   double relaxation = 0.5;
   // The inner loop: implicit LU-SGS at a pseudo Courant number of 1000 (nearly a Newton step;
-  // 10 or less lets the error of the last step linger), 45 iterations at most. The paper's
-  // Runge-Kutta march needs steps four times shorter for the same drop.
-  mgfv::DualTimeSettings inner{1000.0, 45, 1e-2, 1e-13, mgfv::InnerScheme::lu_sgs};
+  // 10 or less lets the error of the last step linger) until the step's residual has dropped
+  // tenfold, 45 iterations at most (on the tiny grid about 30 on average; a fivefold drop lets
+  // the wall loads lag by up to 50 N while the wake forms). The paper's Runge-Kutta march needs
+  // steps four times shorter for the same drop.
+  mgfv::DualTimeSettings inner{1000.0, 45, 0.1, 1e-13, mgfv::InnerScheme::lu_sgs};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
   // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors
