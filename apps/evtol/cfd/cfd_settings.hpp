@@ -47,10 +47,12 @@ struct CfdSettings {
   double relaxation = 0.5;
   // The inner loop: implicit LU-SGS at a pseudo Courant number of 1000 (nearly a Newton step;
   // 10 or less lets the error of the last step linger) until the step's residual has dropped
-  // tenfold, 45 iterations at most (on the tiny grid about 30 on average; a fivefold drop lets
-  // the wall loads lag by up to 50 N while the wake forms). The paper's Runge-Kutta march needs
-  // steps four times shorter for the same drop.
-  mgfv::DualTimeSettings inner{1000.0, 45, 0.1, 1e-13, mgfv::InnerScheme::lu_sgs};
+  // tenfold or is below 1e-4 (RMS, solver units: a momentum error of about 0.03 m/s times the
+  // density per step), 45 iterations at most. While the wake forms the drop ends a step (about
+  // 32 iterations on the tiny grid; a fivefold drop lets the wall loads lag by up to 50 N); once
+  // the flow changes slowly, a step starts near 2e-4 and the floor ends it (about 17). The
+  // paper's Runge-Kutta march needs steps four times shorter for the same drop.
+  mgfv::DualTimeSettings inner{1000.0, 45, 0.1, 1e-4, mgfv::InnerScheme::lu_sgs};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
   // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors

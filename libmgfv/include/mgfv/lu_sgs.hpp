@@ -19,7 +19,11 @@
 // Threads: the cells are cut into a fixed number of contiguous ranges (blocks) that sweep in
 // parallel, each ignoring its neighbours in other blocks (block Jacobi between blocks,
 // Gauss–Seidel inside). The blocks depend on the cell count and the setting only, so the
-// result is the same bit for bit on any number of threads.
+// result is the same bit for bit on any number of threads. What a block learns reaches its
+// neighbours only at the next update, so the blocks need a cell order that keeps neighbours
+// close in index (reverse Cuthill–McKee, renumbering.hpp): on a flight grid in gmsh's order,
+// 45 updates in 16 blocks dropped a step's residual 3.4-fold (median), in one block 24-fold;
+// renumbered, 16 blocks drop it 20-fold.
 #include <cstddef>
 #include <vector>
 
