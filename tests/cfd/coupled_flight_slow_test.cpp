@@ -1,8 +1,9 @@
-// The case's flow step against a four times shorter one (label `slow`, outside CI: about 8
+// The case's flow step against a four times shorter one (label `slow`, outside CI: about 4
 // minutes on two cores). The default disk-mode flight on the tiny grid takes 2 ms flow steps
-// with the fluxes at θ = 0.6 and 45 LU-SGS iterations, and merges the interfaces' slivers; the
-// reference takes 0.5 ms steps with the paper's half level and 30 Runge-Kutta iterations, which
-// drop each step's residual at least tenfold, and keeps every overlap a sub-face. Both spin up for 60 ms and fly 120 ms, through the wake's formation, when the loads
+// with the fluxes at θ = 0.6 and LU-SGS iterations to a tenfold drop or the residual floor, and
+// merges the interfaces' slivers; the reference takes 0.5 ms steps with the paper's half level
+// and 30 Runge-Kutta iterations, which drop each step's residual at least tenfold (its own
+// stopping rules: a hundredfold drop, no floor), and keeps every overlap a sub-face. Both spin up for 60 ms and fly 120 ms, through the wake's formation, when the loads
 // change fastest: the wall loads go from the air's acceleration (+800 N) to the download (-580 N).
 // The default must follow the reference: the climb rate within 1 % at the end, the wall force
 // within 2 % of the weight at 20 ms intervals, and the flow smooth throughout.
@@ -71,7 +72,8 @@ double force_at(const Flown& f, double t) {
 
 TEST_CASE("the default 2 ms flow step follows a 0.5 ms reference through the wake's formation", "[cfd][coupled][slow]") {
   const Flown reference = fly({"cfd.courant=0.125", "cfd.flux_level=0.5", "cfd.inner_scheme=runge-kutta",
-                               "cfd.inner_cfl=3", "cfd.inner_max_iterations=30", "cfd.interface_sliver_fraction=0"});
+                               "cfd.inner_cfl=3", "cfd.inner_max_iterations=30", "cfd.inner_relative_drop=0.01",
+                               "cfd.inner_absolute_floor=1e-13", "cfd.interface_sliver_fraction=0"});
   REQUIRE(reference.worst_reference_drop < 0.1);  // the reference's inner loop converges
   const Flown coarse = fly({});
   REQUIRE(coarse.t.size() * 4 == reference.t.size());
