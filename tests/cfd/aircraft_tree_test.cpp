@@ -81,7 +81,7 @@ TEST_CASE("the aircraft's interfaces close while the rotors spin", "[cfd][tree]"
 // The flight sweeps its cells in index order (LU-SGS, in contiguous blocks), and gmsh numbers a
 // domain's cells in no order a sweep can use: read for a flight, each domain comes in reverse
 // Cuthill–McKee order, its bandwidth (the largest index gap across a face) no larger than
-// gmsh's and, in the body domain, which holds half the cells, several times smaller.
+// gmsh's and, in the body domain, which holds nearly half the cells, several times smaller.
 TEST_CASE("the flight reads each domain with its cells in reverse Cuthill-McKee order", "[cfd][tree]") {
   const grid::GridLayout layout = default_layout();
   const std::filesystem::path dir = std::filesystem::path(EVTOL_CFD_TEST_DIR) / "tiny_disk_order";

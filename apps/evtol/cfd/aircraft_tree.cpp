@@ -10,7 +10,7 @@ mgfv::Mesh read_scaled(const std::filesystem::path& file, double length_m) {
   for (mgfv::Index n = 0; n < x.size(); ++n) x.set(n, x[n] / length_m);
   // Reverse Cuthill–McKee: gmsh's cell order scatters neighbours over the whole index range,
   // which costs the face loops their cache and LU-SGS its convergence (its sweep blocks are
-  // contiguous index ranges, and most neighbours then lay in other blocks: on the tiny grid 45
+  // contiguous index ranges, and many neighbours then lay in other blocks: on the tiny grid 45
   // iterations dropped a step's residual 3.4-fold in gmsh's order, 20-fold in this one).
   mgfv::renumber_cells(mesh);
   return mesh;
