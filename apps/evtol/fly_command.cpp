@@ -163,6 +163,7 @@ void write_flight_summary(JsonWriter& j, const std::string& name, const std::str
   j.key("max_yaw_rate_radps").value(s.max_yaw_rate_radps);
   j.key("final_yaw_rate_radps").value(s.final_yaw_rate_radps);
   optional_value(j, "yaw_rate_rise_s", s.yaw_rate_rise_s);
+  optional_value(j, "yaw_rate_settled_radps", s.yaw_rate_settled_radps);
   j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
   j.key("max_abs_pitch_deg").value(s.max_abs_pitch_deg);
   optional_value(j, "throttle_climb_to_hover", s.throttle_climb_to_hover);
@@ -260,8 +261,9 @@ void print_summary(const FlownCase& f) {
                  "{:.3f} %"));
   fmt::print("  yaw start           {:>8} s     at altitude      {:>8} m\n", opt(s.yaw_start_s, "{:.3f}"),
              opt(s.yaw_start_altitude_m, "{:.3f}"));
-  fmt::print("  max yaw rate        {:8.4f} rad/s final yaw rate   {:8.4f} rad/s (rise {} s)\n", s.max_yaw_rate_radps,
-             s.final_yaw_rate_radps, opt(s.yaw_rate_rise_s, "{:.2f}"));
+  fmt::print("  max yaw rate        {:8.4f} rad/s final yaw rate   {:8.4f} rad/s (rise {} s, settled {} rad/s)\n",
+             s.max_yaw_rate_radps, s.final_yaw_rate_radps, opt(s.yaw_rate_rise_s, "{:.2f}"),
+             opt(s.yaw_rate_settled_radps, "{:.4f}"));
   fmt::print("  max |roll|          {:8.2e} deg   max |pitch|      {:8.2e} deg\n", s.max_abs_roll_deg,
              s.max_abs_pitch_deg);
   fmt::print("  throttle climb/hover {:>7}       rudder spin-up/steady {:>7}\n", opt(s.throttle_climb_to_hover, "{:.4f}"),

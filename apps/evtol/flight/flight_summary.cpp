@@ -1,6 +1,7 @@
 #include "flight/flight_summary.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "rigid/euler_angles.hpp"
@@ -18,6 +19,24 @@ struct Mean {
   [[nodiscard]] std::optional<double> value() const { return n > 0 ? std::optional<double>(sum / n) : std::nullopt; }
 };
 
+// The yaw rate the flight settles at: the mean over the last kSteadyWindowS, where every sample
+// yaws and the rate varies by at most 2 % of the target. Model mode settles on the target; with
+// the flow's yaw damping against a P-type rate loop it levels off below it.
+std::optional<double> settled_yaw_rate(const std::vector<FlightSample>& h, double target) {
+  const double from = h.back().t_s - kSteadyWindowS;
+  if (h.front().t_s > from) return std::nullopt;
+  Mean rate;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const FlightSample& r : h) {
+    if (r.t_s < from) continue;
+    if (!r.yawing) return std::nullopt;
+    const double w = r.state.angular_velocity.y();
+    rate.add(w), lo = std::min(lo, w), hi = std::max(hi, w);
+  }
+  if (!rate.value() || hi - lo > 0.02 * std::abs(target)) return std::nullopt;
+  return rate.value();
+}
+
 }  // namespace
 
 FlightSummary summarize(const std::vector<FlightSample>& h, const SummaryInputs& in) {
@@ -29,10 +48,18 @@ FlightSummary summarize(const std::vector<FlightSample>& h, const SummaryInputs&
   const double target = s.target_altitude_m;
   const double deg = 180.0 / std::numbers::pi;
 
+  // The rudder ratio's spin-up ends at 98 % of the rate the yaw settles at: the target where the
+  // settled rate is within 2 % of it, else the settled rate itself (the yaw levelled off short).
+  s.yaw_rate_settled_radps = settled_yaw_rate(h, in.yaw_rate_target_radps);
+  const double tolerance = 0.02 * in.yaw_rate_target_radps;
+  const double steady_rate = s.yaw_rate_settled_radps && std::abs(*s.yaw_rate_settled_radps - in.yaw_rate_target_radps) > tolerance
+                                 ? *s.yaw_rate_settled_radps
+                                 : in.yaw_rate_target_radps;
+
   bool plateau_started = false;
   double plateau_error = 0.0;
   Mean climb_throttle, hover_throttle, spinup_rudder, steady_rudder;
-  std::optional<double> rise_end;
+  std::optional<double> rise_end, spinup_end;
   s.max_altitude_m = h.front().state.position.y();
   for (const FlightSample& r : h) {
     const double y = r.state.position.y();
@@ -63,9 +90,9 @@ FlightSummary summarize(const std::vector<FlightSample>& h, const SummaryInputs&
     }
     if (s.yaw_start_s) {
       if (!rise_end && yaw_rate >= 0.98 * in.yaw_rate_target_radps) rise_end = r.t_s;
-      if (!rise_end) spinup_rudder.add(std::abs(r.handling.rudder));
-      else if (r.t_s >= h.back().t_s - kSteadyWindowS &&
-               std::abs(yaw_rate - in.yaw_rate_target_radps) <= 0.02 * in.yaw_rate_target_radps) {
+      if (!spinup_end && yaw_rate >= 0.98 * steady_rate) spinup_end = r.t_s;
+      if (!spinup_end) spinup_rudder.add(std::abs(r.handling.rudder));
+      else if (r.t_s >= h.back().t_s - kSteadyWindowS && std::abs(yaw_rate - steady_rate) <= tolerance) {
         steady_rudder.add(std::abs(r.handling.rudder));
       }
     }

@@ -4,8 +4,13 @@
 // - the climb plateau: samples after the climb rate first comes within 1 % of the Eq. 6 cap,
 //   while the target altitude is still more than the yaw-start distance away (Eq. 6 capped);
 // - hover: samples from time_to_target_s on (the target altitude held, yawing or not);
-// - yaw spin-up: from the yaw start until the yaw rate first reaches 98 % of its target;
-//   steady yaw: the last 2 s of the flight, where the rate is within 2 % of its target.
+// - settled yaw rate: the mean over the flight's last 2 s, where it yaws throughout and the rate
+//   varies by at most 2 % of the target;
+// - yaw spin-up (for the rudder ratio): from the yaw start until the rate first reaches 98 % of
+//   the steady rate, which is the target, or the settled rate where that is more than 2 % of
+//   the target away from it (the yaw levelled off short under the flow's damping);
+//   steady yaw: the samples of the last 2 s whose rate is within 0.02 x target of the steady
+//   rate.
 #include <optional>
 #include <vector>
 
@@ -32,6 +37,7 @@ struct FlightSummary {
   double max_yaw_rate_radps = 0.0;
   double final_yaw_rate_radps = 0.0;
   std::optional<double> yaw_rate_rise_s;  // from the yaw start to 98 % of the target
+  std::optional<double> yaw_rate_settled_radps;
   double max_abs_roll_deg = 0.0;
   double max_abs_pitch_deg = 0.0;
   std::optional<double> throttle_climb_to_hover;
