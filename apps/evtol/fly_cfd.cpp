@@ -150,14 +150,23 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("simulated_s_this_run").value(flown);
   j.key("wall_time_s_per_simulated_s").value(flown > 0.0 ? run.wall_time_s / flown : 0.0);
   long long iterations = 0, evaluations = 0;
-  int max_iterations = 0, capped = 0;
-  double worst_drop = 0.0;
+  int max_iterations = 0, capped = 0, floored = 0;
+  double worst_drop = 0.0, worst_final = 0.0;
+  // A step that the floor ends may have dropped little (or, starting below it, not at all): the
+  // steps that tell how far the loop fell short are those that hit the cap.
+  std::optional<double> worst_capped_drop;
   for (const cfd::FlowStepRecord& r : f.records()) {
     iterations += r.inner_iterations;
     evaluations += r.residual_evaluations;
     max_iterations = std::max(max_iterations, r.inner_iterations);
-    capped += r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap) ? 1 : 0;
-    if (r.first_residual > 0.0) worst_drop = std::max(worst_drop, r.final_residual / r.first_residual);
+    worst_final = std::max(worst_final, r.final_residual);
+    floored += r.inner_stop == static_cast<int>(mgfv::InnerStop::absolute_floor) ? 1 : 0;
+    const double drop = r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0;
+    worst_drop = std::max(worst_drop, drop);
+    if (r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap)) {
+      ++capped;
+      worst_capped_drop = std::max(worst_capped_drop.value_or(0.0), drop);
+    }
   }
   const auto steps = static_cast<double>(std::max<std::size_t>(1, f.records().size()));
   j.key("inner").begin_object();
@@ -166,7 +175,12 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("scheme").value(mgfv::to_string(f.settings().inner.scheme));
   j.key("mean_residual_evaluations").value(static_cast<double>(evaluations) / steps);
   j.key("steps_at_iteration_cap").value(capped);
+  j.key("steps_at_absolute_floor").value(floored);
   j.key("worst_residual_drop").value(worst_drop);
+  j.key("worst_residual_drop_at_iteration_cap");
+  if (worst_capped_drop) j.value(*worst_capped_drop);
+  else j.null();
+  j.key("worst_final_residual").value(worst_final);
   j.end_object();
   j.key("ground_footprint_speed_mps").value(f.settings().footprint_speed_mps);
   j.key("ground_footprint_max_m").value(max_footprint(f.records()));

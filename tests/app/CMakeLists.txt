@@ -52,6 +52,14 @@ evtol_cli_test("fly --aero disk restarts from its checkpoint" CODE 0 OUT ${_work
                     --checkpoints ${_work}/fly-disk-restart-checkpoints --out ${_work}/fly-disk-restart)
 add_test(NAME "cli: fly --aero disk restart has the same history"
          COMMAND ${CMAKE_COMMAND} -E compare_files ${_work}/fly-disk/history.csv ${_work}/fly-disk-restart/history.csv)
+# The inner loop's statistics say how the steps ended: the two spin-up steps start below the
+# floor, and no step of this short run reaches the cap (so its drop at the cap is null).
+add_test(NAME "cli: fly --aero disk counts the steps the floor ended"
+         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-disk/summary.json
+         -DPATTERN=steps_at_absolute_floor.:.[1-9].*worst_residual_drop_at_iteration_cap.:.null.*worst_final_residual.:.[0-9]
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: fly --aero disk counts the steps the floor ended" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED fly_disk)
 set_tests_properties("cli: fly --aero disk flies on the tiny grid" PROPERTIES FIXTURES_SETUP fly_disk)
 set_tests_properties("cli: fly --aero disk restarts from its checkpoint" PROPERTIES FIXTURES_REQUIRED fly_disk
                      FIXTURES_SETUP fly_disk_restart)
