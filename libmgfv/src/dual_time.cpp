@@ -54,6 +54,7 @@ void runge_kutta_update(EulerOperator& op, States& q, const States& r0, double c
 
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) {
   if (!(s.cfl > 0.0)) throw std::invalid_argument("solve_step: the pseudo Courant number must be positive");
+  if (s.min_iterations < 0) throw std::invalid_argument("solve_step: the least iteration count must not be negative");
   InnerReport report;
   States r0, r1, q1;
   std::vector<double> dtau;
@@ -64,7 +65,7 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
     const double norm = residual_norm(r0);
     if (it == 0) report.first_residual = norm;
     report.final_residual = norm;
-    if (norm <= s.absolute_floor) {
+    if (it >= s.min_iterations && norm <= s.absolute_floor) {
       report.stop = InnerStop::absolute_floor;
       return report;
     }

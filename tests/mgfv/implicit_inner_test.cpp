@@ -136,4 +136,38 @@ TEST_CASE("the inner schemes refuse a pseudo Courant number or sweep blocks that
   bad.scheme = mgfv::InnerScheme::newton_krylov;
   bad.krylov_dimension = 0;
   CHECK_THROWS_AS(solve(pc, bad), std::invalid_argument);
+  bad.krylov_dimension = 20;
+  bad.min_iterations = -1;
+  CHECK_THROWS_AS(solve(pc, bad), std::invalid_argument);
+}
+
+TEST_CASE("a step that starts below the floor keeps q^n unless it must iterate first", "[mgfv][implicit]") {
+  const PulseCase pc;
+  mgfv::DualTimeSettings converged;
+  converged.scheme = mgfv::InnerScheme::lu_sgs;
+  converged.cfl = 1000.0;
+  converged.max_iterations = 4000;
+  converged.relative_drop = 1e-10;
+  converged.absolute_floor = 0.0;
+  static const StepResult exact = solve(pc, converged);
+  REQUIRE(exact.report.stop == mgfv::InnerStop::relative_drop);
+
+  mgfv::DualTimeSettings floor = converged;
+  floor.absolute_floor = 2.0 * exact.report.first_residual;  // the whole step lies below it
+  const StepResult kept = solve(pc, floor);
+  CHECK(kept.report.iterations == 0);
+  CHECK(kept.report.stop == mgfv::InnerStop::absolute_floor);
+  CHECK((kept.q.array() == kept.q0.array()).all());  // the step's change is lost
+
+  floor.min_iterations = 1;
+  const StepResult moved = solve(pc, floor);
+  CHECK(moved.report.iterations == 1);
+  CHECK(moved.report.stop == mgfv::InnerStop::absolute_floor);
+  // The one iteration moves q^n towards the step's solution (a quarter of the way on this
+  // stiff pulse, at an acoustic Courant number of about 3) and drops the residual.
+  const double missed = (moved.q - exact.q).norm();
+  const double change = (exact.q - exact.q0).norm();
+  CAPTURE(missed, change, moved.report.final_residual, moved.report.first_residual);
+  CHECK(missed < 0.8 * change);
+  CHECK(moved.report.final_residual < 0.5 * moved.report.first_residual);
 }

@@ -12,7 +12,7 @@
 //   where the acoustic Courant number of the physical step is large.
 // All solve the same equation R = 0, so a converged step is the same whichever ran. The loop
 // stops on a relative residual drop, an absolute residual floor (a uniform flow starts at
-// round-off) or an iteration cap.
+// round-off; after `min_iterations`, if set) or an iteration cap.
 #include <string>
 
 #include "mgfv/euler_operator.hpp"
@@ -30,6 +30,10 @@ struct DualTimeSettings {
   int sweep_blocks = 16;          // lu_sgs, newton_krylov: contiguous cell ranges that sweep in parallel
   int krylov_dimension = 20;      // newton_krylov: the most Jacobian products per iteration
   double krylov_tolerance = 0.1;  // newton_krylov: the linear residual's drop that ends them
+  // Iterations before the floor may end the loop. A step whose own forcing (a source that grows
+  // from zero, say) leaves its first residual below the floor would otherwise keep q^n, and
+  // a run of such steps would lose that forcing for good; one iteration applies it.
+  int min_iterations = 0;
 };
 
 enum class InnerStop { relative_drop, absolute_floor, iteration_cap };
