@@ -91,7 +91,6 @@ TEST_CASE("the flight reads each domain with its cells in reverse Cuthill-McKee 
     mgfv::Mesh as_written = evtol::app::read_gmsh_mesh(file);
     as_written.build_faces();
     mgfv::Mesh as_read = cfd::read_scaled(file, layout.length_scale_m);
-    if (!as_read.faces_built()) as_read.build_faces();
     INFO(grid::domain_name(k));
     REQUIRE(as_read.num_cells() == as_written.num_cells());
     CHECK(mgfv::cell_bandwidth(as_read) <= mgfv::cell_bandwidth(as_written));
