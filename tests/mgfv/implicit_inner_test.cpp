@@ -143,12 +143,8 @@ TEST_CASE("the inner schemes refuse a pseudo Courant number or sweep blocks that
 
 TEST_CASE("a step that starts below the floor keeps q^n unless it must iterate first", "[mgfv][implicit]") {
   const PulseCase pc;
-  mgfv::DualTimeSettings converged;
-  converged.scheme = mgfv::InnerScheme::lu_sgs;
-  converged.cfl = 1000.0;
-  converged.max_iterations = 4000;
-  converged.relative_drop = 1e-10;
-  converged.absolute_floor = 0.0;
+  const mgfv::DualTimeSettings converged{.cfl = 1000.0, .max_iterations = 4000, .relative_drop = 1e-10,
+                                         .absolute_floor = 0.0, .scheme = mgfv::InnerScheme::lu_sgs};
   static const StepResult exact = solve(pc, converged);
   REQUIRE(exact.report.stop == mgfv::InnerStop::relative_drop);
 

@@ -54,7 +54,8 @@ struct CfdSettings {
   // paper's Runge-Kutta march needs steps four times shorter for the same drop. Every step
   // iterates at least once: early in the spin-up the disks' growing thrust leaves a step's
   // first residual below the floor, and a step that stopped there would drop its thrust.
-  mgfv::DualTimeSettings inner{1000.0, 45, 0.1, 1e-4, mgfv::InnerScheme::lu_sgs, 16, 20, 0.1, 1};
+  mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 45, .relative_drop = 0.1, .absolute_floor = 1e-4,
+                               .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
   // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors
