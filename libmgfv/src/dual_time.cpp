@@ -55,6 +55,14 @@ void runge_kutta_update(EulerOperator& op, States& q, const States& r0, double c
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) {
   if (!(s.cfl > 0.0)) throw std::invalid_argument("solve_step: the pseudo Courant number must be positive");
   if (s.min_iterations < 0) throw std::invalid_argument("solve_step: the least iteration count must not be negative");
+  if (s.freeze_limiter_after < 0) {
+    throw std::invalid_argument("solve_step: the iteration count that freezes the limiters must not be negative");
+  }
+  // The operator leaves with its limiters live, however the loop ends.
+  struct Thaw {
+    EulerOperator& op;
+    ~Thaw() { op.freeze_limiter(false); }
+  } thaw{op};
   InnerReport report;
   States r0, r1, q1;
   std::vector<double> dtau;
@@ -62,6 +70,7 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
   for (int it = 0; it < s.max_iterations; ++it) {
     op.residual(q, r0);
     ++report.residual_evaluations;
+    if (s.freeze_limiter_after > 0 && it == s.freeze_limiter_after) op.freeze_limiter(true);
     const double norm = residual_norm(r0);
     if (it == 0) report.first_residual = norm;
     report.final_residual = norm;

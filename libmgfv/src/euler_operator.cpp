@@ -85,6 +85,7 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
     }
   }
   drop_coupling_faces();
+  limiter_ready_ = limiter_frozen_ = false;  // the cells' neighbours change
   const std::int32_t nf = own_faces_ + m;
   t.owner.insert(t.owner.end(), cf.cell_a.begin(), cf.cell_a.end());
   t.neighbour.insert(t.neighbour.end(), cf.cell_b.begin(), cf.cell_b.end());
@@ -143,6 +144,7 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   if (!(dt > 0.0)) throw std::invalid_argument("EulerOperator::begin_step: the time step must be positive");
   drop_coupling_faces();
   coupled_ = false;
+  limiter_ready_ = limiter_frozen_ = false;
   geometry_ = step_geometry(topology_, old_nodes, new_nodes);
   dt_ = dt;
   q_old_ = q_old;
@@ -249,6 +251,13 @@ void EulerOperator::gradients() {
   if (!settings_.second_order) return;
   if (settings_.gradient == Gradient::least_squares) least_squares_gradients();
   else green_gauss_gradients();
+}
+
+void EulerOperator::freeze_limiter(bool frozen) {
+  if (frozen && !limiter_ready_) {
+    throw std::logic_error("EulerOperator::freeze_limiter: no residual of this step to take the limiters from");
+  }
+  limiter_frozen_ = frozen;
 }
 
 void EulerOperator::limiters() {
@@ -386,7 +395,10 @@ void EulerOperator::residual(const States& q, States& r) {
   lap(times_.primitives);
   gradients();
   lap(times_.gradients);
-  limiters();
+  if (!limiter_frozen_) {
+    limiters();
+    limiter_ready_ = true;
+  }
   lap(times_.limiters);
   const auto& t = topology_;
   const auto& g = geometry_;

@@ -95,6 +95,9 @@ evtol_cli_test("fly --aero disk refuses an inner scheme it does not have" CODE 2
 evtol_cli_test("fly --aero disk refuses a negative residual floor" CODE 2 OUT ${_work}/fly-disk-bad-floor
                REGEX "cfd\\.inner_absolute_floor"
                ARGS fly --aero disk --set cfd.inner_absolute_floor=-1e-4 --out ${_work}/fly-disk-bad-floor)
+evtol_cli_test("fly --aero disk refuses a negative iteration count for the held limiters" CODE 2
+               OUT ${_work}/fly-disk-bad-freeze REGEX "cfd\\.inner_freeze_limiter_after"
+               ARGS fly --aero disk --set cfd.inner_freeze_limiter_after=-1 --out ${_work}/fly-disk-bad-freeze)
 evtol_cli_test("fly --aero disk refuses a flux level below one half" CODE 2 OUT ${_work}/fly-disk-bad-level
                REGEX "cfd\\.flux_level"
                ARGS fly --aero disk --set cfd.flux_level=0.4 --out ${_work}/fly-disk-bad-level)

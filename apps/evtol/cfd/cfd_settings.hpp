@@ -54,8 +54,12 @@ struct CfdSettings {
   // paper's Runge-Kutta march needs steps four times shorter for the same drop. Every step
   // iterates at least once: early in the spin-up the disks' growing thrust leaves a step's
   // first residual below the floor, and a step that stopped there would drop its thrust.
+  // After 30 iterations the limiters are held for the rest of the step: in a few small cells
+  // between the coaxial rotors at the arms they switch from one iteration to the next, and
+  // there a step's residual cycled at about a third of its first value until the cap (held, it
+  // falls another tenfold within 10 iterations). Steps that converge by 30 are not touched.
   mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 45, .relative_drop = 0.1, .absolute_floor = 1e-4,
-                               .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1};
+                               .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1, .freeze_limiter_after = 30};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
   // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors

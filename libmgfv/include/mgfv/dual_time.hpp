@@ -12,7 +12,8 @@
 //   where the acoustic Courant number of the physical step is large.
 // All solve the same equation R = 0, so a converged step is the same whichever ran. The loop
 // stops on a relative residual drop, an absolute residual floor (a uniform flow starts at
-// round-off; after `min_iterations`, if set) or an iteration cap.
+// round-off; after `min_iterations`, if set) or an iteration cap. After `freeze_limiter_after`
+// iterations, if set, it holds the limiters for the rest of the step.
 #include <string>
 
 #include "mgfv/euler_operator.hpp"
@@ -34,6 +35,11 @@ struct DualTimeSettings {
   // from zero, say) leaves its first residual below the floor would otherwise keep q^n, and
   // a run of such steps would lose that forcing for good; one iteration applies it.
   int min_iterations = 0;
+  // Iterations after which the limiters are held for the rest of the step
+  // (EulerOperator::freeze_limiter): from there on R is smooth in q, so the iterations cannot
+  // cycle on the limiters' switching. 0 (the default): never. A step that stops before it is
+  // the same as without.
+  int freeze_limiter_after = 0;
 };
 
 enum class InnerStop { relative_drop, absolute_floor, iteration_cap };

@@ -106,6 +106,16 @@ class EulerOperator {
   /// R(q) as in the file comment, one column per cell.
   void residual(const States& q, States& r);
 
+  /// While frozen, residual() keeps the limiter values of the last residual() before the
+  /// freeze instead of computing them from q; begin_step and set_coupling_faces unfreeze. The
+  /// limiters are not differentiable (a minimum over faces, ratios of small differences), and
+  /// where they switch from one iteration to the next an implicit inner loop can cycle instead
+  /// of converging; with them held, R is smooth in q and the iterations converge to a step
+  /// whose reconstruction is still limited (by the values of the state it froze at). Throws
+  /// std::logic_error when freezing before any residual() of the step.
+  void freeze_limiter(bool frozen);
+  [[nodiscard]] bool limiter_frozen() const { return limiter_frozen_; }
+
   /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
   void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
 
@@ -186,6 +196,8 @@ class EulerOperator {
   std::int32_t gap_tag_ = 0;          // the (slip-wall) condition of one-sided coupling faces
   bool has_interface_faces_ = false;  // some face's condition is BoundaryKind::interface
   bool coupled_ = false;              // coupling faces are set for this step
+  bool limiter_ready_ = false;        // psi_ holds the limiters of a residual() of this step
+  bool limiter_frozen_ = false;       // residual() keeps psi_ (freeze_limiter)
   std::vector<BoundaryCondition> conditions_;
   OperatorSettings settings_;
   StepGeometry geometry_;
