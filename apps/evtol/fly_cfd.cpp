@@ -426,10 +426,12 @@ int run_fly_cfd(const FlyOptions& options) {
   write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
   write_figures({NamedHistory{name, &all}}, out);
   out.commit();
-  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s "
-             "({:.0f} s per simulated second)\n",
-             name, options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, flown_s(f, run),
-             run.wall_time_s / std::max(1e-9, flown_s(f, run)));
+  const double solved = flown_s(f, run);
+  // A restart to the checkpoint's own end solves no step: no rate to give.
+  const std::string rate = solved > 0.0 ? fmt::format("{:.0f} s per simulated second", run.wall_time_s / solved)
+                                       : std::string("no flow step solved in this run");
+  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s ({})\n", name,
+             options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, solved, rate);
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
              max_footprint(f.records()));
   fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),
