@@ -67,6 +67,13 @@ States perturbed(const States& q, const mgfv::StepGeometry& g) {
   return p;
 }
 
+// The mass of a state on the cells' volumes at one level.
+double mass(const States& q, const std::vector<double>& volume) {
+  double m = 0.0;
+  for (Eigen::Index c = 0; c < q.cols(); ++c) m += volume[static_cast<std::size_t>(c)] * q(0, c);
+  return m;
+}
+
 }  // namespace
 
 TEST_CASE("a frozen limiter holds the values of the residual it froze at", "[mgfv][limiter]") {
@@ -128,10 +135,7 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
     States q = box.begin(op, dt);
     const mgfv::InnerReport report = mgfv::solve_step(op, q, inner);
     CHECK_FALSE(op.limiter_frozen());  // the operator leaves live however the loop ended
-    const std::vector<double>& v = op.geometry().volume_new;
-    double mass = 0.0;
-    for (Eigen::Index c = 0; c < q.cols(); ++c) mass += v[static_cast<std::size_t>(c)] * q(0, c);
-    return std::tuple{q, report, mass};
+    return std::tuple{q, report, mass(q, op.geometry().volume_new)};
   };
   mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 6, .relative_drop = 0.0, .absolute_floor = 0.0,
                                .scheme = mgfv::InnerScheme::lu_sgs};
@@ -152,8 +156,7 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
   REQUIRE(conv.stop == mgfv::InnerStop::relative_drop);
   mgfv::EulerOperator op = box.op();
   const States q0 = box.begin(op, dt);
-  double m0 = 0.0;
-  for (Eigen::Index c = 0; c < q0.cols(); ++c) m0 += op.geometry().volume_old[static_cast<std::size_t>(c)] * q0(0, c);
+  const double m0 = mass(q0, op.geometry().volume_old);
   CAPTURE(m0, m_conv, conv.iterations);
   CHECK(std::abs(m_conv - m0) <= 1e-12 * m0);
 
