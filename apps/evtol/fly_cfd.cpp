@@ -148,7 +148,10 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   // records without solving the flow, so they do not count.
   const double flown = flown_s(f, run);
   j.key("simulated_s_this_run").value(flown);
-  j.key("wall_time_s_per_simulated_s").value(flown > 0.0 ? run.wall_time_s / flown : 0.0);
+  // A restart to the checkpoint's own end solves no step, so it has no rate (null, not 0).
+  j.key("wall_time_s_per_simulated_s");
+  if (flown > 0.0) j.value(run.wall_time_s / flown);
+  else j.null();
   long long iterations = 0, evaluations = 0;
   int max_iterations = 0, capped = 0, floored = 0;
   double worst_drop = 0.0, worst_final = 0.0;

@@ -81,6 +81,21 @@ set_tests_properties("cli: fly --aero disk continues a run past its end" PROPERT
                      FIXTURES_REQUIRED fly_disk FIXTURES_SETUP fly_disk_extended)
 set_tests_properties("cli: fly --aero disk continued past its end has the history of the longer run" PROPERTIES
                      LABELS unit FIXTURES_REQUIRED "fly_disk_long;fly_disk_extended")
+# The longer run's last checkpoint is its end (step 15): restarted there, it solves no step, says
+# so, and its summary has no rate rather than a rate of 0.
+evtol_cli_test("fly --aero disk restarted at its own end solves no step" CODE 0 OUT ${_work}/fly-disk-at-end
+               FILES history.csv summary.json REGEX "0\\.000 simulated s \\(no flow step solved in this run\\)"
+               ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.026
+                    --restart ${_work}/fly-disk-extended-checkpoints/step_00000015.ckpt
+                    --checkpoints ${_work}/fly-disk-at-end-checkpoints --out ${_work}/fly-disk-at-end)
+set_tests_properties("cli: fly --aero disk restarted at its own end solves no step" PROPERTIES
+                     FIXTURES_REQUIRED fly_disk_extended FIXTURES_SETUP fly_disk_at_end)
+add_test(NAME "cli: fly --aero disk restarted at its own end has no rate in its summary"
+         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-disk-at-end/summary.json
+         -DPATTERN=simulated_s_this_run.:.0[,.].*wall_time_s_per_simulated_s.:.null
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: fly --aero disk restarted at its own end has no rate in its summary" PROPERTIES
+                     LABELS unit FIXTURES_REQUIRED fly_disk_at_end)
 evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT ${_work}/fly-disk-other
                REGEX "another case, grid or setting"
                ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=29 --restart ${_work}/fly-disk-checkpoints
