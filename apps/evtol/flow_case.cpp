@@ -242,6 +242,9 @@ void read_solver(CaseFile& c, FlowCase& f) {
   f.dual.max_iterations = integer_or(c, "solver.max_inner", f.dual.max_iterations, 1, 100000);
   f.dual.relative_drop = c.number_or("solver.relative_drop", f.dual.relative_drop, Bounds::between(0.0, 1.0));
   f.dual.absolute_floor = c.number_or("solver.absolute_floor", f.dual.absolute_floor, Bounds::non_negative());
+  // 0 (never) unless asked: the limiters are held after that many iterations of a step.
+  f.dual.freeze_limiter_after =
+      integer_or(c, "solver.freeze_limiter_after", f.dual.freeze_limiter_after, 0, 100000);
   f.dual.scheme = inner_scheme(c, "solver.inner_scheme", f.dual.scheme);
   f.dual.sweep_blocks = integer_or(c, "solver.sweep_blocks", f.dual.sweep_blocks, 1, 100000);
   f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension, 1, 1000);

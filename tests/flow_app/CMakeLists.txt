@@ -22,6 +22,12 @@ evtol_cli_test("a ground condition runs as the slip wall it is" CODE 0 OUT ${_wo
 evtol_cli_test("piston runs" CODE 0 OUT ${_work}/piston
                 FILES flow.pvd flow/step_000000.vtu flow/step_000010.vtu summary.json cells.csv
                 ARGS flow ${_examples}/piston.toml --set time.end_time=0.02 --out ${_work}/piston)
+# Sod with the limiters held after 3 iterations of each step: it runs, with the error of the
+# unheld run's order.
+evtol_cli_test("sod with held limiters" CODE 0 OUT ${_work}/sod-held FILES summary.json
+                REGEX "l1_rho [0-9.]+e-0[23]"
+                ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --set solver.freeze_limiter_after=3
+                     --set output.cells_csv=false --out ${_work}/sod-held)
 evtol_cli_test("vortex runs" CODE 0 OUT ${_work}/vortex
                 FILES flow.pvd flow/step_000000.vtu flow/step_000002.vtu summary.json
                 REGEX "exact vortex solution"
@@ -58,6 +64,9 @@ evtol_cli_test("refuses an array of region tables" CODE 2 OUT ${_work}/bad-regio
 evtol_cli_test("refuses a bad value" CODE 2 OUT ${_work}/bad-value
                 REGEX "--set solver\\.limiter=minmod: key 'solver\\.limiter': expected one of"
                 ARGS flow ${_examples}/sod.toml --set solver.limiter=minmod --out ${_work}/bad-value)
+evtol_cli_test("refuses a negative iteration count for the held limiters" CODE 2 OUT ${_work}/bad-freeze
+                REGEX "--set solver\\.freeze_limiter_after=-1: key 'solver\\.freeze_limiter_after': expected an integer in \\[0, 100000\\]"
+                ARGS flow ${_examples}/sod.toml --set solver.freeze_limiter_after=-1 --out ${_work}/bad-freeze)
 evtol_cli_test("refuses a piston that would reach the far wall" CODE 2 OUT ${_work}/bad-piston
                 REGEX "the piston reaches the xmax end"
                 ARGS flow ${_examples}/piston.toml --set motion.speed=4 --out ${_work}/bad-piston)
