@@ -125,6 +125,14 @@ double flown_s(const cfd::CoupledFlight& f, const RunRecord& run) {
   return static_cast<double>(f.steps_done() - run.restarted_from) * f.flow_dt_s();
 }
 
+// Wall seconds per simulated second of what this run solved; none for a restart to the
+// checkpoint's own end, which solves no step.
+std::optional<double> wall_per_simulated_s(const cfd::CoupledFlight& f, const RunRecord& run) {
+  const double flown = flown_s(f, run);
+  if (!(flown > 0.0)) return std::nullopt;
+  return run.wall_time_s / flown;
+}
+
 void write_cfd_summary(const std::string& name, const std::string& aero, const cfd::CoupledFlight& f,
                        const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
                        const std::filesystem::path& path) {
@@ -146,11 +154,9 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("simulated_s").value(simulated);
   // The cost of what this run flew: a restarted run replays its first steps from the checkpoint's
   // records without solving the flow, so they do not count.
-  const double flown = flown_s(f, run);
-  j.key("simulated_s_this_run").value(flown);
-  // A restart to the checkpoint's own end solves no step, so it has no rate (null, not 0).
+  j.key("simulated_s_this_run").value(flown_s(f, run));
   j.key("wall_time_s_per_simulated_s");
-  if (flown > 0.0) j.value(run.wall_time_s / flown);
+  if (const std::optional<double> rate = wall_per_simulated_s(f, run)) j.value(*rate);
   else j.null();
   long long iterations = 0, evaluations = 0;
   int max_iterations = 0, capped = 0, floored = 0;
@@ -429,12 +435,10 @@ int run_fly_cfd(const FlyOptions& options) {
   write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
   write_figures({NamedHistory{name, &all}}, out);
   out.commit();
-  const double solved = flown_s(f, run);
-  // A restart to the checkpoint's own end solves no step: no rate to give.
-  const std::string rate = solved > 0.0 ? fmt::format("{:.0f} s per simulated second", run.wall_time_s / solved)
-                                       : std::string("no flow step solved in this run");
+  const std::optional<double> rate = wall_per_simulated_s(f, run);
   fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s ({})\n", name,
-             options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, solved, rate);
+             options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, flown_s(f, run),
+             rate ? fmt::format("{:.0f} s per simulated second", *rate) : std::string("no flow step solved in this run"));
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
              max_footprint(f.records()));
   fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),
