@@ -34,6 +34,7 @@ CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_
   s.inner.absolute_floor = c.number_or("cfd.inner_absolute_floor", s.inner.absolute_floor, Bounds::non_negative());
   s.inner.min_iterations = whole(c, "cfd.inner_min_iterations", s.inner.min_iterations, 0);
   s.inner.freeze_limiter_after = whole(c, "cfd.inner_freeze_limiter_after", s.inner.freeze_limiter_after, 0);
+  s.inner.freeze_limiter_span = whole(c, "cfd.inner_freeze_limiter_span", s.inner.freeze_limiter_span, 1);
   s.inner.scheme = inner_scheme(c, "cfd.inner_scheme", s.inner.scheme);
   s.flow.flux_level = c.number_or("cfd.flux_level", s.flow.flux_level, Bounds::between(0.5, 1.0));
   s.inner.sweep_blocks = whole(c, "cfd.inner_sweep_blocks", s.inner.sweep_blocks, 1);

@@ -245,6 +245,8 @@ void read_solver(CaseFile& c, FlowCase& f) {
   // 0 (never) unless asked: the limiters are held after that many iterations of a step.
   f.dual.freeze_limiter_after =
       integer_or(c, "solver.freeze_limiter_after", f.dual.freeze_limiter_after, 0, 100000);
+  // 1 unless asked: the held values are the smallest of that many iterations' up to the hold.
+  f.dual.freeze_limiter_span = integer_or(c, "solver.freeze_limiter_span", f.dual.freeze_limiter_span, 1, 100000);
   f.dual.scheme = inner_scheme(c, "solver.inner_scheme", f.dual.scheme);
   f.dual.sweep_blocks = integer_or(c, "solver.sweep_blocks", f.dual.sweep_blocks, 1, 100000);
   f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension, 1, 1000);

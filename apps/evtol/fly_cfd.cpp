@@ -47,10 +47,10 @@ std::uint64_t fingerprint(const cfd::CoupledFlight& f, const flight::FlightCase&
   const cfd::CfdSettings& s = f.settings();
   const auto& g = p.settings.controller.gains;
   const std::string text = fmt::format(
-      "rcm|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}|{:a}",
+      "rcm|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{}|{}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}|{:a}",
       grid::to_string(f.mode()), f.cells(), f.flow_dt_s(), f.spinup_steps(), s.sub_iterations,
       s.relaxation, s.inner.cfl, s.inner.relative_drop, s.inner.absolute_floor, s.inner.max_iterations,
-      s.inner.min_iterations, s.inner.freeze_limiter_after, s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),
+      s.inner.min_iterations, s.inner.freeze_limiter_after, s.inner.freeze_limiter_span, s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),
       c.mass_kg, static_cast<int>(s.flow.limiter), c.target_altitude_m, g.throttle.kp, g.throttle.kd, g.aileron.kp,
       g.aileron.kd, g.rudder.kp, g.rudder.kd, g.elevator.kp, g.elevator.kd, mgfv::to_string(s.inner.scheme),
       s.inner.sweep_blocks, s.flow.flux_level, s.inner.krylov_dimension, s.inner.krylov_tolerance,

@@ -1,5 +1,6 @@
 #include "mgfv/dual_time.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -58,6 +59,9 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
   if (s.freeze_limiter_after < 0) {
     throw std::invalid_argument("solve_step: the iteration count that freezes the limiters must not be negative");
   }
+  if (s.freeze_limiter_span < 1) {
+    throw std::invalid_argument("solve_step: the iterations whose limiters the hold takes the minimum of must be at least 1");
+  }
   // The operator leaves with its limiters live, however the loop ends.
   struct Thaw {
     EulerOperator& op;
@@ -67,7 +71,9 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
   States r0, r1, q1;
   std::vector<double> dtau;
   LuSgs lu_sgs(s.scheme == InnerScheme::runge_kutta ? 1 : s.sweep_blocks);
+  const int track_from = s.freeze_limiter_after - (s.freeze_limiter_span - 1);
   for (int it = 0; it < s.max_iterations; ++it) {
+    if (s.freeze_limiter_after > 0 && s.freeze_limiter_span > 1 && it == std::max(track_from, 0)) op.track_limiter_minimum();
     op.residual(q, r0);
     ++report.residual_evaluations;
     if (s.freeze_limiter_after > 0 && it == s.freeze_limiter_after) op.freeze_limiter(true);

@@ -85,7 +85,7 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
     }
   }
   drop_coupling_faces();
-  limiter_ready_ = limiter_frozen_ = false;  // the cells' neighbours change
+  limiter_ready_ = limiter_frozen_ = tracking_minimum_ = minimum_ready_ = false;  // the cells' neighbours change
   const std::int32_t nf = own_faces_ + m;
   t.owner.insert(t.owner.end(), cf.cell_a.begin(), cf.cell_a.end());
   t.neighbour.insert(t.neighbour.end(), cf.cell_b.begin(), cf.cell_b.end());
@@ -144,7 +144,7 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
   if (!(dt > 0.0)) throw std::invalid_argument("EulerOperator::begin_step: the time step must be positive");
   drop_coupling_faces();
   coupled_ = false;
-  limiter_ready_ = limiter_frozen_ = false;
+  limiter_ready_ = limiter_frozen_ = tracking_minimum_ = minimum_ready_ = false;
   geometry_ = step_geometry(topology_, old_nodes, new_nodes);
   dt_ = dt;
   q_old_ = q_old;
@@ -257,8 +257,11 @@ void EulerOperator::freeze_limiter(bool frozen) {
   if (frozen && !limiter_ready_) {
     throw std::logic_error("EulerOperator::freeze_limiter: no residual of this step to take the limiters from");
   }
+  if (frozen && !limiter_frozen_ && minimum_ready_) psi_ = psi_minimum_;
   limiter_frozen_ = frozen;
 }
+
+void EulerOperator::track_limiter_minimum() { tracking_minimum_ = true; }
 
 void EulerOperator::limiters() {
   const std::int32_t n = topology_.cells;
@@ -398,6 +401,11 @@ void EulerOperator::residual(const States& q, States& r) {
   if (!limiter_frozen_) {
     limiters();
     limiter_ready_ = true;
+    if (tracking_minimum_) {
+      if (minimum_ready_) psi_minimum_ = psi_minimum_.cwiseMin(psi_);
+      else psi_minimum_ = psi_;
+      minimum_ready_ = true;
+    }
   }
   lap(times_.limiters);
   const auto& t = topology_;

@@ -113,6 +113,9 @@ evtol_cli_test("fly --aero disk refuses a negative residual floor" CODE 2 OUT ${
 evtol_cli_test("fly --aero disk refuses a negative iteration count for the held limiters" CODE 2
                OUT ${_work}/fly-disk-bad-freeze REGEX "cfd\\.inner_freeze_limiter_after"
                ARGS fly --aero disk --set cfd.inner_freeze_limiter_after=-1 --out ${_work}/fly-disk-bad-freeze)
+evtol_cli_test("fly --aero disk refuses a hold over no iterations" CODE 2
+               OUT ${_work}/fly-disk-bad-span REGEX "cfd\\.inner_freeze_limiter_span"
+               ARGS fly --aero disk --set cfd.inner_freeze_limiter_span=0 --out ${_work}/fly-disk-bad-span)
 evtol_cli_test("fly --aero disk refuses a flux level below one half" CODE 2 OUT ${_work}/fly-disk-bad-level
                REGEX "cfd\\.flux_level"
                ARGS fly --aero disk --set cfd.flux_level=0.4 --out ${_work}/fly-disk-bad-level)

@@ -1,8 +1,9 @@
 // Held limiters (EulerOperator::freeze_limiter, DualTimeSettings::freeze_limiter_after): while
 // frozen, the residual takes the limiter values of the state it froze at, so it is the same
 // function of q as a residual whose limiters are those numbers; a new step ends the freeze; a
-// step that stops before the freeze is the same bit for bit; and the held step still conserves
-// mass in a closed box, since the faces' fluxes stay shared by the two cells they join.
+// step that stops before the freeze is the same bit for bit; the held step still conserves
+// mass in a closed box, since the faces' fluxes stay shared by the two cells they join; and a
+// hold over several iterations (freeze_limiter_span) holds the cell-wise minimum of their values.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -160,6 +161,65 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
   CAPTURE(m0, m_conv, conv.iterations);
   CHECK(std::abs(m_conv - m0) <= 1e-12 * m0);
 
+  // Held at the smallest of the last three iterations' limiters: another step, as conservative.
+  inner.freeze_limiter_span = 3;
+  const auto [q_span, span, m_span] = solve(inner);
+  REQUIRE(span.stop == mgfv::InnerStop::relative_drop);
+  CHECK_FALSE((q_span.array() == q_conv.array()).all());
+  CAPTURE(m_span, span.iterations);
+  CHECK(std::abs(m_span - m0) <= 1e-12 * m0);
+  // A span alone, with no hold, changes nothing.
+  inner.freeze_limiter_after = 0;
+  inner.max_iterations = 6;
+  inner.relative_drop = 0.0;
+  const auto [q_no_hold, no_hold, m_no_hold] = solve(inner);
+  CHECK((q_no_hold.array() == q_live.array()).all());
+
+  inner.freeze_limiter_span = 0;
+  CHECK_THROWS_AS(solve(inner), std::invalid_argument);
+  inner.freeze_limiter_span = 1;
   inner.freeze_limiter_after = -1;
   CHECK_THROWS_AS(solve(inner), std::invalid_argument);
+}
+
+TEST_CASE("a tracked limiter minimum holds the cell-wise smallest values of the residuals since it began",
+          "[mgfv][limiter]") {
+  const ShockBox box;
+  mgfv::EulerOperator op = box.op();
+  const States q0 = box.begin(op, 0.05);
+  const States q1 = perturbed(q0, op.geometry());
+  const States q2 = perturbed(q1, op.geometry());
+  using Psi = Eigen::Matrix<double, 5, Eigen::Dynamic>;
+  States r;
+  op.residual(q0, r);
+  const Psi psi0 = op.limiter_values();  // before the tracking: not part of the minimum
+  op.track_limiter_minimum();
+  op.residual(q1, r);
+  const Psi psi1 = op.limiter_values();
+  op.residual(q2, r);
+  const Psi psi2 = op.limiter_values();
+  const Psi lowest = psi1.cwiseMin(psi2);
+  // The three states limit differently, so the minimum is neither one's values, and q0's would
+  // lower it further: what is held can only be the minimum of the two tracked residuals.
+  REQUIRE_FALSE((lowest.array() == psi1.array()).all());
+  REQUIRE_FALSE((lowest.array() == psi2.array()).all());
+  REQUIRE_FALSE((lowest.cwiseMin(psi0).array() == lowest.array()).all());
+  op.freeze_limiter(true);
+  CHECK((op.limiter_values().array() == lowest.array()).all());
+  CHECK(((lowest.array() >= 0.0) && (lowest.array() <= 1.0)).all());
+
+  // Held, the residual of q2 is that of the minimum: below q2's live limiters somewhere, so
+  // it differs from q2's live residual.
+  op.residual(q2, r);
+  mgfv::EulerOperator live = box.op();
+  (void)box.begin(live, 0.05);
+  States r_live;
+  live.residual(q2, r_live);
+  CHECK_FALSE((r.array() == r_live.array()).all());
+
+  // A new step ends the tracking: held after one residual, the values are that residual's.
+  (void)box.begin(op, 0.05);
+  op.residual(q1, r);
+  op.freeze_limiter(true);
+  CHECK((op.limiter_values().array() == psi1.array()).all());
 }

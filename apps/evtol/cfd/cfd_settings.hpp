@@ -58,8 +58,13 @@ struct CfdSettings {
   // between the coaxial rotors at the arms they switch from one iteration to the next, and
   // there a step's residual cycled at about a third of its first value until the cap (held, it
   // falls another tenfold within 10 iterations). Steps that converge by 30 are not touched.
+  // The held values are the smallest of the last six iterations' (25 to 30): those of the 30th
+  // alone are whichever state the switching stopped at, held steps then end apart from one
+  // another by as much, and in the main job's climb from 2.48 s each next step started 3.6
+  // times higher and ran past 30 again (132 of 160 steps; with the minimum 33, none held).
   mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 45, .relative_drop = 0.1, .absolute_floor = 1e-4,
-                               .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1, .freeze_limiter_after = 30};
+                               .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1, .freeze_limiter_after = 30,
+                               .freeze_limiter_span = 6};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
   // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors

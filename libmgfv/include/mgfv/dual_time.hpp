@@ -13,7 +13,8 @@
 // All solve the same equation R = 0, so a converged step is the same whichever ran. The loop
 // stops on a relative residual drop, an absolute residual floor (a uniform flow starts at
 // round-off; after `min_iterations`, if set) or an iteration cap. After `freeze_limiter_after`
-// iterations, if set, it holds the limiters for the rest of the step.
+// iterations, if set, it holds the limiters for the rest of the step (at their smallest over the
+// last `freeze_limiter_span` iterations).
 #include <string>
 
 #include "mgfv/euler_operator.hpp"
@@ -40,6 +41,13 @@ struct DualTimeSettings {
   // cycle on the limiters' switching. 0 (the default): never. A step that stops before it is
   // the same as without.
   int freeze_limiter_after = 0;
+  // The held values are the cell-wise smallest of the limiters of the last `freeze_limiter_span`
+  // iterations' residuals, the hold's own included (EulerOperator::track_limiter_minimum: with
+  // runge_kutta and newton_krylov their stages' and Jacobian products' residuals as well); 1:
+  // that residual's own. Where a limiter switches between iterations, its last values are a
+  // draw from its states, and steps that hold different draws end apart by as much: the next
+  // step starts from a larger residual, runs past the hold again, and so on.
+  int freeze_limiter_span = 1;
 };
 
 enum class InnerStop { relative_drop, absolute_floor, iteration_cap };

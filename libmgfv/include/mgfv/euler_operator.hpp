@@ -107,7 +107,7 @@ class EulerOperator {
   void residual(const States& q, States& r);
 
   /// While frozen, residual() keeps the limiter values of the last residual() before the
-  /// freeze instead of computing them from q; begin_step and set_coupling_faces unfreeze. The
+  /// freeze (or their minimum, track_limiter_minimum) instead of computing them from q; begin_step and set_coupling_faces unfreeze. The
   /// limiters are not differentiable (a minimum over faces, ratios of small differences), and
   /// where they switch from one iteration to the next an implicit inner loop can cycle instead
   /// of converging; with them held, R is smooth in q and the iterations converge to a step
@@ -115,6 +115,17 @@ class EulerOperator {
   /// std::logic_error when freezing before any residual() of the step.
   void freeze_limiter(bool frozen);
   [[nodiscard]] bool limiter_frozen() const { return limiter_frozen_; }
+  /// From the next residual() on, keeps the cell-wise smallest limiter values of this step's
+  /// residuals; freeze_limiter(true) then holds that minimum instead of the last residual's
+  /// values. Where a limiter switches from one iteration to the next, the last values are
+  /// whichever of its states the iteration happened to stop at, and steps that hold different
+  /// ones converge to states that differ from step to step by as much; the minimum over a few
+  /// iterations is the same most-limited value whichever iteration the hold follows.
+  /// begin_step and set_coupling_faces end it.
+  void track_limiter_minimum();
+  /// The limiter values of the last residual() (or the held ones while frozen), 5 x cells, each
+  /// in [0, 1] (1: unlimited; all 1 for first order or Limiter::none).
+  [[nodiscard]] const Eigen::Matrix<double, 5, Eigen::Dynamic>& limiter_values() const { return psi_; }
 
   /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
   void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
@@ -198,6 +209,8 @@ class EulerOperator {
   bool coupled_ = false;              // coupling faces are set for this step
   bool limiter_ready_ = false;        // psi_ holds the limiters of a residual() of this step
   bool limiter_frozen_ = false;       // residual() keeps psi_ (freeze_limiter)
+  bool tracking_minimum_ = false;     // residual() folds psi_ into psi_minimum_ (track_limiter_minimum)
+  bool minimum_ready_ = false;        // psi_minimum_ holds the minimum of at least one residual()
   std::vector<BoundaryCondition> conditions_;
   OperatorSettings settings_;
   StepGeometry geometry_;
@@ -214,6 +227,7 @@ class EulerOperator {
   bool fluxes_ready_ = false;  // face_work_ holds the fluxes of the last residual()
   Eigen::Matrix<double, 15, Eigen::Dynamic> grad_;  // d/dx, d/dy, d/dz of each of the 5
   Eigen::Matrix<double, 5, Eigen::Dynamic> psi_;
+  Eigen::Matrix<double, 5, Eigen::Dynamic> psi_minimum_;  // track_limiter_minimum
   // face_wave_speeds' per-cell parts (scratch, reused from call to call).
   mutable std::vector<WaveState> wave_states_;
   ResidualTimes times_;
