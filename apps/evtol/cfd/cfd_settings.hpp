@@ -61,7 +61,7 @@ struct CfdSettings {
   // The held values are the smallest of the last six iterations' (25 to 30): those of the 30th
   // alone are whichever state the switching stopped at, held steps then end apart from one
   // another by as much, and in the main job's climb from 2.48 s each next step started 3.6
-  // times higher and ran past 30 again (132 of 160 steps; with the minimum 33, none held).
+  // times higher and ran past 30 again (132 of 160 steps; held at the minimum, 33 of 165).
   mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 45, .relative_drop = 0.1, .absolute_floor = 1e-4,
                                .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1, .freeze_limiter_after = 30,
                                .freeze_limiter_span = 6};

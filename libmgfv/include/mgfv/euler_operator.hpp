@@ -107,12 +107,13 @@ class EulerOperator {
   void residual(const States& q, States& r);
 
   /// While frozen, residual() keeps the limiter values of the last residual() before the
-  /// freeze (or their minimum, track_limiter_minimum) instead of computing them from q; begin_step and set_coupling_faces unfreeze. The
-  /// limiters are not differentiable (a minimum over faces, ratios of small differences), and
-  /// where they switch from one iteration to the next an implicit inner loop can cycle instead
-  /// of converging; with them held, R is smooth in q and the iterations converge to a step
-  /// whose reconstruction is still limited (by the values of the state it froze at). Throws
-  /// std::logic_error when freezing before any residual() of the step.
+  /// freeze (or their minimum, track_limiter_minimum) instead of computing them from q;
+  /// begin_step and set_coupling_faces unfreeze. The limiters are not differentiable (a
+  /// minimum over faces, ratios of small differences), and where they switch from one
+  /// iteration to the next an implicit inner loop can cycle instead of converging; with them
+  /// held, R is smooth in q and the iterations converge to a step whose reconstruction is still
+  /// limited (by the values of the state it froze at). Throws std::logic_error when freezing
+  /// before any residual() of the step.
   void freeze_limiter(bool frozen);
   [[nodiscard]] bool limiter_frozen() const { return limiter_frozen_; }
   /// From the next residual() on, keeps the cell-wise smallest limiter values of this step's
