@@ -71,9 +71,11 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
   States r0, r1, q1;
   std::vector<double> dtau;
   LuSgs lu_sgs(s.scheme == InnerScheme::runge_kutta ? 1 : s.sweep_blocks);
-  const int track_from = s.freeze_limiter_after - (s.freeze_limiter_span - 1);
+  // The first of the iterations whose limiters the hold takes the minimum of.
+  const bool track = s.freeze_limiter_after > 0 && s.freeze_limiter_span > 1;
+  const int track_from = std::max(s.freeze_limiter_after - s.freeze_limiter_span + 1, 0);
   for (int it = 0; it < s.max_iterations; ++it) {
-    if (s.freeze_limiter_after > 0 && s.freeze_limiter_span > 1 && it == std::max(track_from, 0)) op.track_limiter_minimum();
+    if (track && it == track_from) op.track_limiter_minimum();
     op.residual(q, r0);
     ++report.residual_evaluations;
     if (s.freeze_limiter_after > 0 && it == s.freeze_limiter_after) op.freeze_limiter(true);

@@ -42,11 +42,9 @@ struct DualTimeSettings {
   // the same as without.
   int freeze_limiter_after = 0;
   // The held values are the cell-wise smallest of the limiters of the last `freeze_limiter_span`
-  // iterations' residuals, the hold's own included (EulerOperator::track_limiter_minimum: with
-  // runge_kutta and newton_krylov their stages' and Jacobian products' residuals as well); 1:
-  // that residual's own. Where a limiter switches between iterations, its last values are a
-  // draw from its states, and steps that hold different draws end apart by as much: the next
-  // step starts from a larger residual, runs past the hold again, and so on.
+  // iterations' residuals, the hold's own included (EulerOperator::track_limiter_minimum, which
+  // says why; with runge_kutta and newton_krylov their stages' and Jacobian products' residuals
+  // as well); 1: that residual's own.
   int freeze_limiter_span = 1;
 };
 
