@@ -22,7 +22,7 @@ include(EvtolSanitizers)
 include(EvtolLibrary)
 include(GNUInstallDirs)
 
-# Library dependencies (see DESIGN.md: rigid and control need Eigen only).
+# Library dependencies (see docs/design.md: rigid and control need Eigen only).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
 find_package(spdlog 1.10 REQUIRED)

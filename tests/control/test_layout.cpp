@@ -1,4 +1,4 @@
-// The propeller numbering of DESIGN.md as coaxial_quad_layout builds it.
+// The propeller numbering of docs/design.md as coaxial_quad_layout builds it.
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
@@ -7,7 +7,7 @@
 
 using namespace control;
 
-TEST_CASE("coaxial_quad_layout places propellers 1-8 as DESIGN.md numbers them", "[control][layout]") {
+TEST_CASE("coaxial_quad_layout places propellers 1-8 as docs/design.md numbers them", "[control][layout]") {
   const CoaxialLayoutParams params{1.4, 1.2, 0.5, 0.4};
   const Layout l = coaxial_quad_layout(params);
   for (int n = 1; n <= 8; ++n) {

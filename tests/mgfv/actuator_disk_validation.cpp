@@ -1,4 +1,4 @@
-// Actuator disks in hover against momentum theory (method notes §7): an isolated disk in still
+// Actuator disks in hover against momentum theory (docs/method-notes.md §7): an isolated disk in still
 // air, out of ground effect, with uniform loading and thrust T, has the mean induced velocity
 // v_h = sqrt(T / (2 rho A)) through it once its wake has developed.
 //
@@ -21,7 +21,7 @@
 //
 // Label `slow`: each march is 128 steps on 27.5k cells, 2-4 minutes on one core (ctest runs
 // each case in its own process, so the coaxial case marches the isolated disk too). Run with
-//   OMP_NUM_THREADS=1 ctest --preset release -L slow -R mgfv_disk_validation
+//   OMP_NUM_THREADS=1 ctest --test-dir build/release -L slow -R mgfv_disk_validation
 // Results (h = R/8): isolated v / v_h = 1.025 (1.042 with the cells' area), the pair's upper
 // and lower disks 0.738 and 1.154 v_h, the pair's mean over the single disk's 0.923. Coarser
 // and finer cells (h = R/6, R/10) give 1.083 and 1.032 (1.077 and 1.035 with the cells' area).

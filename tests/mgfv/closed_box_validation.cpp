@@ -112,7 +112,7 @@ WallFlux first_order_wall_fluxes(const mgfv::EulerOperator& op, const States& q)
     const mgfv::Conserved h = (op.dt() * area) * mgfv::roe_flux(gas, in, ghost, n, vgn, settings.roe);
     out.sum.mass += h[0];
     out.sum.energy += h[4];
-    // The flux of a slip wall is pressure alone, [0, p* n, p* v_gn] (method notes §5): the
+    // The flux of a slip wall is pressure alone, [0, p* n, p* v_gn] (docs/method-notes.md §5): the
     // energy it carries is the wall's pressure force times its normal speed.
     out.force[static_cast<std::size_t>(topo.boundary_tag[f])] += h.segment<3>(1) / op.dt();
     worst = std::max(worst, std::abs(h[4] - h.segment<3>(1).dot(n) * vgn));

@@ -1,6 +1,6 @@
 // A piston moving at U = 0.5 c0 into gas at rest in a 3-D tube, on a mesh that compresses with
 // it: the shock Mach number and the pressure behind the shock against the exact values of the
-// shock-tube relations (method notes §7), and the mass in the tube against the inner-residual
+// shock-tube relations (docs/method-notes.md §7), and the mass in the tube against the inner-residual
 // identity (slip walls let nothing through, moving or not).
 //
 // The tube is [0, L] along x; the xmin wall moves at U, and every node moves linearly in time,
@@ -181,7 +181,7 @@ TEST_CASE("a piston at 0.5 c0 drives the shock of the exact shock relations", "[
   const double p_ratio = 1.0 + 2.0 * gm * (ms * ms - 1.0) / (gm + 1.0);
   const double rho_ratio = (gm + 1.0) * ms * ms / ((gm - 1.0) * ms * ms + 2.0);
   CAPTURE(ms, p_ratio, rho_ratio);
-  REQUIRE(std::abs(ms - 1.3440) < 5e-5);  // the reference numbers of the method notes
+  REQUIRE(std::abs(ms - 1.3440) < 5e-5);  // the reference numbers of docs/method-notes.md §7
   REQUIRE(std::abs(p_ratio - 1.9408) < 5e-5);
   CAPTURE(res.shock_mach, res.pressure_ratio, res.density_ratio, res.gas_speed, res.capped_steps, res.mean_iterations);
   INFO("mass: worst per-step identity residue " << res.worst_mass_identity << " of the mass, drift " << res.mass_drift);

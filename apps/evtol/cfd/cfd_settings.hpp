@@ -10,7 +10,7 @@
 
 namespace evtol::cfd {
 
-/// The flow solver's units (DESIGN.md, the paper's Sec. 3.2): lengths over L, speeds over U
+/// The flow solver's units (docs/design.md, the paper's Sec. 3.2): lengths over L, speeds over U
 /// (the still air's speed of sound: rho = 1, p = 1/gamma), densities over rho. The one place
 /// where solver quantities become SI.
 struct FlowUnits {

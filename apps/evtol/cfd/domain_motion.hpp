@@ -1,5 +1,5 @@
 #pragma once
-// How the eleven domains move for a pose of the aircraft (paper Fig. 3; method notes §6): the
+// How the eleven domains move for a pose of the aircraft (paper Fig. 3; docs/method-notes.md §6): the
 // body sphere is fixed to the aircraft, so its centre follows the aircraft's centre of mass and
 // attitude. Its height comes from turning the middle domain about its horizontal axis (world z)
 // by phi - phi0, with cos phi = (axis height - body centre height) / r; the drift r (sin phi -

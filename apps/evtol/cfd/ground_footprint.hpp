@@ -1,5 +1,5 @@
 #pragma once
-// The downwash on the ground (DESIGN.md, the paper's Sec. 4): the largest horizontal distance
+// The downwash on the ground (docs/design.md, the paper's Sec. 4): the largest horizontal distance
 // from the aircraft's ground point (the foot of the vertical through its centre of mass) at
 // which the ground-level wind reaches a speed (10 m/s in the paper). The ground-level wind of a
 // ground face is the speed of the cell on it (the slip wall leaves it tangential).

@@ -3,7 +3,7 @@
 // fuselage, arms and hubs, the mass properties at constant density that librigid computes from
 // it, and the propeller layout relative to the centre of mass.
 //
-// Geometry coordinates (DESIGN.md "Units and frames"): x forward, y up, z to starboard, metres.
+// Geometry coordinates (docs/design.md "Units and frames"): x forward, y up, z to starboard, metres.
 // Propeller k = 1..8 sits at (±pair_half_x, pair_mid_y ± coaxial_spacing/2, ±pair_half_z) with the
 // signs of control::kPropellerTable (front x > 0, port z < 0, upper = odd = +spacing/2).
 //

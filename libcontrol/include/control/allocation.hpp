@@ -1,6 +1,6 @@
 #pragma once
 // Control allocation: handling values -> eight propeller speeds within speed limits.
-// Priorities when the limits bind (DESIGN.md): roll/pitch first, then thrust, then yaw.
+// Priorities when the limits bind (docs/design.md): roll/pitch first, then thrust, then yaw.
 //   1. roll/pitch: if their speed spread exceeds the limit range they are scaled down together
 //      (direction kept);
 //   2. thrust: the collective is moved as little as needed to fit the roll/pitch spread;

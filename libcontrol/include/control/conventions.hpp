@@ -1,5 +1,5 @@
 #pragma once
-// The project's frame and propeller conventions (DESIGN.md "Units and frames"), in ONE place.
+// The project's frame and propeller conventions (docs/design.md "Units and frames"), in ONE place.
 // Everything else in libcontrol (layout, mixing, wrench, plants) derives its signs from this
 // file; nothing else spells out propeller numbers or axis signs.
 //
@@ -43,7 +43,7 @@ struct PropellerPlace {
   Spin spin;
 };
 
-// THE numbering table (DESIGN.md): 5-8 front, 1-4 rear; 1,2,5,6 port, 3,4,7,8 starboard;
+// THE numbering table (docs/design.md): 5-8 front, 1-4 rear; 1,2,5,6 port, 3,4,7,8 starboard;
 // 2,3,5,8 clockwise, 1,4,6,7 counter-clockwise; coaxial pairs (1,2),(3,4),(5,6),(7,8), odd
 // number = upper rotor. Index i holds propeller i+1.
 inline constexpr std::array<PropellerPlace, 8> kPropellerTable{{

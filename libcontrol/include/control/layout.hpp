@@ -26,7 +26,7 @@ struct CoaxialLayoutParams {
   double coaxial_spacing_m;  // vertical distance between the upper and lower rotor of a pair
 };
 
-// Builds the layout from kPropellerTable (the DESIGN.md numbering) and validates it.
+// Builds the layout from kPropellerTable (the docs/design.md numbering) and validates it.
 // Throws std::invalid_argument for non-positive or non-finite dimensions.
 Layout coaxial_quad_layout(const CoaxialLayoutParams& params);
 

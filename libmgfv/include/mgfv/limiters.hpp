@@ -1,6 +1,6 @@
 #pragma once
 // Slope limiters for the MUSCL reconstruction q_f = q_i + psi_i grad(q_i).(x_f - x_i)
-// (method notes §4). For one face of cell i:
+// (docs/method-notes.md §4). For one face of cell i:
 //   delta2    = grad(q_i).(x_f - x_i), the unlimited increment to the face;
 //   delta_max = max over neighbours (and 0) of q_nb - q_i  (>= 0);
 //   delta_min = min over neighbours (and 0) of q_nb - q_i  (<= 0);

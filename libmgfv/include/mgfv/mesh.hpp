@@ -18,7 +18,7 @@
 // by tag in tag order (tag_faces_begin/end), the faces without a tag last. The owner of an
 // interior face is the lower cell index. A face's nodes run counter-clockwise seen from
 // outside its owner (its area vector points out of the owner) and start at the face's smallest
-// global node index. That fixes one canonical triangulation shared by both cells (method notes
+// global node index. That fixes one canonical triangulation shared by both cells (docs/method-notes.md
 // §1): a triangle is itself; a quadrilateral (n0, n1, n2, n3), n0 the smallest node, is split
 // by the diagonal n0-n2 into (n0, n1, n2) and (n0, n2, n3). The neighbour, which runs the face
 // the other way, gets exactly the same two triangles reversed, so its area vector is exactly

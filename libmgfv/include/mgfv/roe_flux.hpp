@@ -1,5 +1,5 @@
 #pragma once
-// Roe's flux-difference splitting through a face that moves with the grid (method notes §3).
+// Roe's flux-difference splitting through a face that moves with the grid (docs/method-notes.md §3).
 //
 // The face term of the MGFV update, divided by the face area and the time step, is
 // F_n(q) - v_gn q. Its Jacobian is A_n - v_gn I: the eigenvectors are the fixed-grid ones and

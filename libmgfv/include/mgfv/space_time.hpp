@@ -1,5 +1,5 @@
 #pragma once
-// The space-time (4-D) normal of a face that moves between t^n and t^{n+1} (method notes §1).
+// The space-time (4-D) normal of a face that moves between t^n and t^{n+1} (docs/method-notes.md §1).
 // The MGFV control volume of a cell is the 4-D region its faces sweep; each side face
 // contributes (Δt S̄, −V_swept): the time-averaged area vector and the volume the face sweeps.
 // Both are computed per triangle of the face's one shared triangulation, for nodes that move

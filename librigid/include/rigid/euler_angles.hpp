@@ -1,5 +1,5 @@
 #pragma once
-// Euler angles of the body orientation in the project's axes (DESIGN.md "Units and frames").
+// Euler angles of the body orientation in the project's axes (docs/design.md "Units and frames").
 //
 // World frame x forward, y up, z starboard. Roll φ is about x, yaw ψ about y, pitch θ about z;
 // positive angles by the right-hand rule (positive roll lowers the starboard side, positive yaw

@@ -6,7 +6,7 @@
 
 namespace rigid {
 
-// World frame (DESIGN.md): right-handed, x forward, y up, z to starboard. Body frame: the axes in
+// World frame (docs/design.md): right-handed, x forward, y up, z to starboard. Body frame: the axes in
 // which Model::inertia is given, origin at the centre of mass.
 struct State {
   Eigen::Vector3d position{Eigen::Vector3d::Zero()};  // centre of mass, world [m]

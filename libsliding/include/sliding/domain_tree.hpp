@@ -1,5 +1,5 @@
 #pragma once
-// The domain tree of a multi-axis sliding mesh (DESIGN.md, libsliding): each domain has a mesh,
+// The domain tree of a multi-axis sliding mesh (docs/design.md, libsliding): each domain has a mesh,
 // a parent and a rigid motion relative to it. The root (the outer domain) only translates: the
 // moving computational domain that follows the aircraft. A sphere child may rotate about any
 // axis through its centre, a cylinder child about its own axis only; either motion maps the

@@ -1,5 +1,5 @@
 #pragma once
-// The closure of a sliding interface's sub-faces (DESIGN.md, libsliding). The sub-faces are
+// The closure of a sliding interface's sub-faces (docs/design.md, libsliding). The sub-faces are
 // the edges of a bipartite graph between the faces of side a and of side b; each carries a
 // 4-D normal (mean area vector, swept volume), first estimated from the geometric overlap.
 // The correction is the smallest change, weighted by 1/w (w the sub-face area, so that slivers

@@ -1,6 +1,6 @@
 #pragma once
 // Rigid motions of domains relative to their parents. A child domain's pose composes its
-// parent's with a rotation about the child's own centre and axis (method notes §6):
+// parent's with a rotation about the child's own centre and axis (docs/method-notes.md §6):
 //   M_k(t) = M_parent(t) T(c_k) Rot(a_k, theta_k(t)) T(-c_k).
 // Every domain's node positions at t^n and t^{n+1} follow from such compositions.
 #include <Eigen/Core>
