@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   const std::filesystem::path temp = std::filesystem::temp_directory_path();
   const std::filesystem::path ckpt = temp / "bench_cfd_flight.ckpt";
   auto t0 = std::chrono::steady_clock::now();
-  cfd::write_checkpoint(ckpt, cfd::Checkpoint{0, f.records(), f.flow_state()});
+  cfd::write_checkpoint(ckpt, cfd::Checkpoint{{}, f.records(), f.flow_state()});
   const double checkpoint = since(t0);
   std::filesystem::remove(ckpt);
   double flow_file = 0.0;

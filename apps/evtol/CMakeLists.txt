@@ -34,19 +34,19 @@ target_compile_features(evtol_grid PUBLIC cxx_std_20)
 evtol_warnings(evtol_grid)
 
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
-add_library(evtol_app_core STATIC case_file.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
+add_library(evtol_app_core STATIC case_file.cpp case_keys.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
   grid/grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp
   flow_output.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv evtol::sliding tomlplusplus::tomlplusplus fmt::fmt
-  PRIVATE Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
+  PRIVATE Gmsh::Gmsh spdlog::spdlog VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)
 
 # The coupled CFD flight: the grid as a domain tree, the domains' motions for a pose of the
 # aircraft. No printing: the app and the tests share it.
 add_library(evtol_cfd STATIC cfd/domain_motion.cpp cfd/aircraft_tree.cpp cfd/held_loads.cpp cfd/ground_footprint.cpp
-  cfd/coupled_flight.cpp cfd/checkpoint.cpp cfd/propeller_test.cpp cfd/flight_flow_series.cpp)
+  cfd/coupled_flight.cpp cfd/checkpoint.cpp cfd/restart_inputs.cpp cfd/propeller_test.cpp cfd/flight_flow_series.cpp)
 target_include_directories(evtol_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_cfd PUBLIC evtol_grid evtol_app_core evtol::sliding PRIVATE fmt::fmt)
 target_compile_features(evtol_cfd PUBLIC cxx_std_20)
@@ -57,6 +57,7 @@ add_executable(evtol_app
   figure.cpp
   display_check.cpp
   tune_command.cpp
+  keys_command.cpp
   fly_command.cpp
   fly_cfd.cpp
   flow_picture.cpp

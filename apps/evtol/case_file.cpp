@@ -6,6 +6,9 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "case_keys.hpp"
 
 namespace evtol::app {
 namespace {
@@ -35,6 +38,16 @@ std::string type_name(const toml::node& node) {
 }
 
 std::string format_number(double x) { return fmt::format("{:g}", x); }
+
+// The canonical texts of resolved(): the shortest text that reads back to the same double.
+std::string canonical(double x) { return fmt::format("{}", x); }
+std::string canonical(bool b) { return b ? "true" : "false"; }
+std::string canonical(const std::string& s) { return fmt::format("\"{}\"", s); }
+std::string canonical(const std::vector<double>& v) {
+  std::vector<std::string> parts;
+  for (const double x : v) parts.push_back(canonical(x));
+  return fmt::format("[{}]", fmt::join(parts, ", "));
+}
 
 }  // namespace
 
@@ -209,47 +222,139 @@ double CaseFile::checked_number(const std::string& key, const toml::node& node, 
   return x;
 }
 
+const KeySpec* CaseFile::registered(const std::string& key, int kind) const {
+  if (registry_ == nullptr) return nullptr;
+  const KeySpec* spec = registry_(key);
+  if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}' is read but not registered", key));
+  if (static_cast<int>(spec->kind) != kind) {
+    throw std::logic_error(fmt::format("case key '{}' is registered as {} but read as {}", key, to_string(spec->kind),
+                                       to_string(static_cast<KeyKind>(kind))));
+  }
+  return spec;
+}
+
+Bounds CaseFile::registered_bounds(const std::string& key, int kind) const {
+  const KeySpec* spec = registered(key, kind);
+  return spec != nullptr ? spec->bounds : Bounds{};
+}
+
+void CaseFile::refuse_explicit(const std::string& key) const {
+  if (registry_ != nullptr) {
+    throw std::logic_error(fmt::format("case key '{}': a registered key takes its accepted values from the registry", key));
+  }
+}
+
+void CaseFile::record(const std::string& key, std::string value, std::optional<std::string> fallback) {
+  resolved_[key] = std::move(value);
+  if (fallback) defaults_[key] = std::move(*fallback);
+}
+
+std::optional<std::string> CaseFile::default_of(const std::string& key) const {
+  if (const auto it = defaults_.find(key); it != defaults_.end()) return it->second;
+  return std::nullopt;
+}
+
+double CaseFile::number(const std::string& key) {
+  return number_in(key, registered_bounds(key, static_cast<int>(KeyKind::number)));
+}
+
 double CaseFile::number(const std::string& key, const Bounds& bounds) {
+  refuse_explicit(key);
+  return number_in(key, bounds);
+}
+
+double CaseFile::number_in(const std::string& key, const Bounds& bounds) {
   read_.insert(key);
   const toml::node* node = find(key);
   if (node == nullptr) throw missing(key, bounds.text);
-  return checked_number(key, *node, bounds);
+  const double x = checked_number(key, *node, bounds);
+  record(key, canonical(x), std::nullopt);
+  return x;
+}
+
+double CaseFile::number_or(const std::string& key, double fallback) {
+  return number_or_in(key, fallback, registered_bounds(key, static_cast<int>(KeyKind::number)));
 }
 
 double CaseFile::number_or(const std::string& key, double fallback, const Bounds& bounds) {
+  refuse_explicit(key);
+  return number_or_in(key, fallback, bounds);
+}
+
+double CaseFile::number_or_in(const std::string& key, double fallback, const Bounds& bounds) {
   read_.insert(key);
   const toml::node* node = find(key);
-  return node == nullptr ? fallback : checked_number(key, *node, bounds);
+  const double x = node == nullptr ? fallback : checked_number(key, *node, bounds);
+  record(key, canonical(x), canonical(fallback));
+  return x;
+}
+
+long CaseFile::integer_or(const std::string& key, long fallback) {
+  const KeySpec* spec = registered(key, static_cast<int>(KeyKind::integer));
+  if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}': integer_or needs a registry", key));
+  read_.insert(key);
+  const toml::node* node = find(key);
+  long v = fallback;
+  if (node != nullptr) {
+    const double x = checked_number(key, *node, spec->bounds);
+    if (x != std::floor(x)) throw error_at(key, fmt::format("expected {}, got {}", spec->bounds.text, format_number(x)));
+    v = static_cast<long>(x);
+  }
+  record(key, fmt::format("{}", v), fmt::format("{}", fallback));
+  return v;
 }
 
 bool CaseFile::boolean_or(const std::string& key, bool fallback) {
+  (void)registered(key, static_cast<int>(KeyKind::boolean));
   read_.insert(key);
   const toml::node* node = find(key);
-  if (node == nullptr) return fallback;
-  if (!node->is_boolean()) throw error_at(key, fmt::format("expected true or false, got {}", type_name(*node)));
-  return node->value<bool>().value();
+  bool b = fallback;
+  if (node != nullptr) {
+    if (!node->is_boolean()) throw error_at(key, fmt::format("expected true or false, got {}", type_name(*node)));
+    b = node->value<bool>().value();
+  }
+  record(key, canonical(b), canonical(fallback));
+  return b;
+}
+
+std::string CaseFile::choice_or(const std::string& key, const std::string& fallback) {
+  const KeySpec* spec = registered(key, static_cast<int>(KeyKind::choice));
+  if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}': choice_or without choices needs a registry", key));
+  return choice_in(key, fallback, spec->choices);
 }
 
 std::string CaseFile::choice_or(const std::string& key, const std::string& fallback,
                                 const std::vector<std::string>& allowed) {
+  refuse_explicit(key);
+  return choice_in(key, fallback, allowed);
+}
+
+std::string CaseFile::choice_in(const std::string& key, const std::string& fallback,
+                                const std::vector<std::string>& allowed) {
   read_.insert(key);
   const toml::node* node = find(key);
   const std::string options = fmt::format("one of \"{}\"", fmt::join(allowed, "\", \""));
-  if (node == nullptr) return fallback;
-  if (!node->is_string()) throw error_at(key, fmt::format("expected {}, got {}", options, type_name(*node)));
-  const std::string value = node->value<std::string>().value();
-  for (const std::string& a : allowed) {
-    if (a == value) return value;
+  std::string value = fallback;
+  if (node != nullptr) {
+    if (!node->is_string()) throw error_at(key, fmt::format("expected {}, got {}", options, type_name(*node)));
+    value = node->value<std::string>().value();
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+      throw error_at(key, fmt::format("expected {}, got \"{}\"", options, value));
+    }
   }
-  throw error_at(key, fmt::format("expected {}, got \"{}\"", options, value));
+  record(key, canonical(value), canonical(fallback));
+  return value;
 }
 
 std::string CaseFile::text(const std::string& key) {
+  (void)registered(key, static_cast<int>(KeyKind::text));
   read_.insert(key);
   const toml::node* node = find(key);
   if (node == nullptr) throw missing(key, "a string");
   if (!node->is_string()) throw error_at(key, fmt::format("expected a string, got {}", type_name(*node)));
-  return node->value<std::string>().value();
+  std::string value = node->value<std::string>().value();
+  record(key, canonical(value), std::nullopt);
+  return value;
 }
 
 std::vector<double> CaseFile::read_numbers(const std::string& key, std::size_t min_size, std::size_t max_size,
@@ -274,16 +379,40 @@ std::vector<double> CaseFile::read_numbers(const std::string& key, std::size_t m
   return v;
 }
 
+std::array<double, 3> CaseFile::vector3(const std::string& key) {
+  return vector3_in(key, registered_bounds(key, static_cast<int>(KeyKind::vector3)));
+}
+
 std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
+  refuse_explicit(key);
+  return vector3_in(key, bounds);
+}
+
+std::array<double, 3> CaseFile::vector3_in(const std::string& key, const Bounds& bounds) {
   const std::vector<double> v = read_numbers(key, 3, 3, fmt::format("an array of three numbers, each {}", bounds.text), bounds);
+  record(key, canonical(v), std::nullopt);
   return {v[0], v[1], v[2]};
 }
 
+std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback) {
+  return numbers_in(key, fallback, registered_bounds(key, static_cast<int>(KeyKind::numbers)));
+}
+
 std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback, const Bounds& bounds) {
+  refuse_explicit(key);
+  return numbers_in(key, fallback, bounds);
+}
+
+std::vector<double> CaseFile::numbers_in(const std::string& key, const std::vector<double>& fallback,
+                                         const Bounds& bounds) {
   read_.insert(key);
-  if (find(key) == nullptr) return fallback;
-  return read_numbers(key, 1, std::numeric_limits<std::size_t>::max(),
-                      fmt::format("a non-empty array of numbers, each {}", bounds.text), bounds);
+  std::vector<double> v = fallback;
+  if (find(key) != nullptr) {
+    v = read_numbers(key, 1, std::numeric_limits<std::size_t>::max(),
+                     fmt::format("a non-empty array of numbers, each {}", bounds.text), bounds);
+  }
+  record(key, canonical(v), canonical(fallback));
+  return v;
 }
 
 void CaseFile::collect_unknown(const toml::table& table, const std::string& prefix,

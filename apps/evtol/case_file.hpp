@@ -4,6 +4,11 @@
 // holds that nothing read is an error (a misspelt key must not be ignored silently). Every error
 // names the file, the line, the key and what was expected. A case may start from another one
 // (`base = "other.toml"`, relative to the case's folder) and change only what differs.
+//
+// A case may be bound to a registry of its keys (case_keys.hpp): its getters then take each
+// key's accepted values from there, and refuse a key that is not registered. Either way the
+// case keeps what every key read came to (defaults and `--set` included), in one canonical
+// text per key: what a checkpoint stores and a restart compares.
 #include <array>
 #include <filesystem>
 #include <limits>
@@ -37,8 +42,13 @@ struct Bounds {
   [[nodiscard]] bool contains(double x) const;
 };
 
+struct KeySpec;
+
 class CaseFile {
  public:
+  /// Finds a key's entry in a registry; null for a key that is not registered.
+  using Registry = const KeySpec* (*)(std::string_view key);
+
   /// Parses a file (and its `base` chain); a syntax error becomes a CaseError with its line.
   static CaseFile from_file(const std::filesystem::path& path);
   /// Parses text that stands for a file (an embedded default case), named `source`.
@@ -47,16 +57,30 @@ class CaseFile {
   /// Applies `key=value` overrides (value in TOML syntax; a bare word is taken as a string).
   void apply_overrides(const std::vector<std::string>& assignments);
 
-  [[nodiscard]] double number(const std::string& key, const Bounds& bounds = {});
-  [[nodiscard]] double number_or(const std::string& key, double fallback, const Bounds& bounds = {});
+  /// Binds the case to a registry: the getters without bounds or choices take them from it,
+  /// those with them, and any key the registry lacks, throw std::logic_error (a reader's
+  /// mistake, not the user's).
+  void bind_registry(Registry registry) { registry_ = registry; }
+
+  // Getters. Without a registry, the ones without bounds accept any number.
+  [[nodiscard]] double number(const std::string& key);
+  [[nodiscard]] double number(const std::string& key, const Bounds& bounds);
+  [[nodiscard]] double number_or(const std::string& key, double fallback);
+  [[nodiscard]] double number_or(const std::string& key, double fallback, const Bounds& bounds);
+  /// A whole number within the registry's bounds (registered keys only).
+  [[nodiscard]] long integer_or(const std::string& key, long fallback);
   [[nodiscard]] bool boolean_or(const std::string& key, bool fallback);
+  /// One of the registry's choices (registered keys only).
+  [[nodiscard]] std::string choice_or(const std::string& key, const std::string& fallback);
   [[nodiscard]] std::string choice_or(const std::string& key, const std::string& fallback,
                                       const std::vector<std::string>& allowed);
   [[nodiscard]] std::string text(const std::string& key);
-  [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds = {});
+  [[nodiscard]] std::array<double, 3> vector3(const std::string& key);
+  [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds);
   /// A non-empty array of numbers, each within bounds; the fallback when the key is absent.
+  [[nodiscard]] std::vector<double> numbers_or(const std::string& key, const std::vector<double>& fallback);
   [[nodiscard]] std::vector<double> numbers_or(const std::string& key, const std::vector<double>& fallback,
-                                               const Bounds& bounds = {});
+                                               const Bounds& bounds);
   [[nodiscard]] bool has(const std::string& key) const;
   /// The names of the tables directly under `section` (e.g. the tags under [boundary]), over
   /// the whole `base` chain and the overrides, sorted.
@@ -64,6 +88,13 @@ class CaseFile {
 
   /// Throws a CaseError for the first key that no getter read.
   void reject_unknown_keys() const;
+
+  /// What each key read came to, as canonical text (numbers in their shortest exact form,
+  /// strings quoted, arrays bracketed), defaults included; sorted by key.
+  [[nodiscard]] const std::map<std::string, std::string>& resolved() const { return resolved_; }
+  /// The default a reader passed for the key, as canonical text; none for a required key or
+  /// one not read.
+  [[nodiscard]] std::optional<std::string> default_of(const std::string& key) const;
 
   /// A CaseError located at `key` (for checks that involve several values).
   [[nodiscard]] CaseError error_at(const std::string& key, const std::string& what) const;
@@ -97,11 +128,25 @@ class CaseFile {
   [[nodiscard]] std::vector<double> read_numbers(const std::string& key, std::size_t min_size, std::size_t max_size,
                                                  const std::string& expected, const Bounds& bounds);
   [[nodiscard]] double checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const;
+  // The registry's bounds of a key read by a getter of `kind` (a KeyKind); `fallback` when no
+  // registry is bound. Throws std::logic_error as bind_registry says.
+  [[nodiscard]] const KeySpec* registered(const std::string& key, int kind) const;
+  [[nodiscard]] Bounds registered_bounds(const std::string& key, int kind) const;
+  void refuse_explicit(const std::string& key) const;
+  void record(const std::string& key, std::string value, std::optional<std::string> fallback);
+  double number_in(const std::string& key, const Bounds& bounds);
+  double number_or_in(const std::string& key, double fallback, const Bounds& bounds);
+  std::string choice_in(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  std::array<double, 3> vector3_in(const std::string& key, const Bounds& bounds);
+  std::vector<double> numbers_in(const std::string& key, const std::vector<double>& fallback, const Bounds& bounds);
   void collect_unknown(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) const;
 
   std::vector<Layer> layers_;
   std::set<std::string> read_;                         // keys some getter asked for
   std::map<std::string, std::string> overrides_;       // key -> the `--set` text that put it there
+  Registry registry_ = nullptr;
+  std::map<std::string, std::string> resolved_;        // key -> canonical value read
+  std::map<std::string, std::string> defaults_;        // key -> canonical default passed
 };
 
 }  // namespace evtol::app

@@ -45,7 +45,13 @@ struct PropcalOptions : CommandOptions {
   std::string preset = "tiny";  // tiny, coarse, paper
 };
 
+/// `evtol keys`: the case-key reference (docs/case-keys.md), to stdout or a file.
+struct KeysOptions {
+  std::optional<std::filesystem::path> out;
+};
+
 int run_tune(const CommandOptions& options);
+int run_keys(const KeysOptions& options);
 int run_propcal(const PropcalOptions& options);
 int run_fly(const FlyOptions& options);
 int run_flow(const CommandOptions& options);

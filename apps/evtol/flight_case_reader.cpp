@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "case_keys.hpp"
 #include "grid/grid_case_reader.hpp"
 
 namespace evtol::app {
@@ -12,69 +13,64 @@ namespace {
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 void read_geometry(CaseFile& c, flight::AircraftGeometry& g) {
-  const Bounds pos = Bounds::positive();
-  g.fuselage.semi_axes_m = vec(c.vector3("aircraft.fuselage.semi_axes_m", pos));
+  g.fuselage.semi_axes_m = vec(c.vector3("aircraft.fuselage.semi_axes_m"));
   g.fuselage.centre_y_m = c.number_or("aircraft.fuselage.centre_y_m", g.fuselage.centre_y_m);
-  g.arms.radius_m = c.number_or("aircraft.arms.radius_m", g.arms.radius_m, pos);
+  g.arms.radius_m = c.number_or("aircraft.arms.radius_m", g.arms.radius_m);
   g.arms.centre_y_m = c.number_or("aircraft.arms.centre_y_m", g.arms.centre_y_m);
   auto& r = g.rotor;
-  r.blades = static_cast<int>(c.number_or("aircraft.rotor.blades", r.blades, Bounds::between(2, 8)));
-  r.radius_m = c.number("aircraft.rotor.radius_m", pos);
-  r.chord_m = c.number_or("aircraft.rotor.chord_m", r.chord_m, pos);
-  r.root_twist_deg = c.number_or("aircraft.rotor.root_twist_deg", r.root_twist_deg, Bounds::between(-45, 60));
-  r.tip_twist_deg = c.number_or("aircraft.rotor.tip_twist_deg", r.tip_twist_deg, Bounds::between(-45, 60));
-  r.thickness_ratio = c.number_or("aircraft.rotor.thickness_ratio", r.thickness_ratio, Bounds::between(0.01, 0.4));
-  r.hub_radius_m = c.number_or("aircraft.rotor.hub_radius_m", r.hub_radius_m, pos);
-  r.blade_mass_kg = c.number_or("aircraft.rotor.blade_mass_kg", r.blade_mass_kg, Bounds::non_negative());
-  g.pair_half_x_m = c.number("aircraft.layout.pair_half_x_m", pos);
-  g.pair_half_z_m = c.number("aircraft.layout.pair_half_z_m", pos);
+  r.blades = static_cast<int>(c.integer_or("aircraft.rotor.blades", r.blades));
+  r.radius_m = c.number("aircraft.rotor.radius_m");
+  r.chord_m = c.number_or("aircraft.rotor.chord_m", r.chord_m);
+  r.root_twist_deg = c.number_or("aircraft.rotor.root_twist_deg", r.root_twist_deg);
+  r.tip_twist_deg = c.number_or("aircraft.rotor.tip_twist_deg", r.tip_twist_deg);
+  r.thickness_ratio = c.number_or("aircraft.rotor.thickness_ratio", r.thickness_ratio);
+  r.hub_radius_m = c.number_or("aircraft.rotor.hub_radius_m", r.hub_radius_m);
+  r.blade_mass_kg = c.number_or("aircraft.rotor.blade_mass_kg", r.blade_mass_kg);
+  g.pair_half_x_m = c.number("aircraft.layout.pair_half_x_m");
+  g.pair_half_z_m = c.number("aircraft.layout.pair_half_z_m");
   g.pair_mid_y_m = c.number_or("aircraft.layout.pair_mid_y_m", g.pair_mid_y_m);
-  g.coaxial_spacing_m = c.number("aircraft.layout.coaxial_spacing_m", pos);
+  g.coaxial_spacing_m = c.number("aircraft.layout.coaxial_spacing_m");
   g.propeller_cylinder_radius_m =
-      c.number_or("aircraft.layout.propeller_cylinder_radius_m", g.propeller_cylinder_radius_m, pos);
+      c.number_or("aircraft.layout.propeller_cylinder_radius_m", g.propeller_cylinder_radius_m);
   g.propeller_cylinder_height_m =
-      c.number_or("aircraft.layout.propeller_cylinder_height_m", g.propeller_cylinder_height_m, pos);
-  g.envelope_m = vec(c.vector3("aircraft.envelope_m", pos));
-  g.resolution = static_cast<int>(c.number_or("aircraft.surface_resolution", g.resolution, Bounds::between(1, 6)));
+      c.number_or("aircraft.layout.propeller_cylinder_height_m", g.propeller_cylinder_height_m);
+  g.envelope_m = vec(c.vector3("aircraft.envelope_m"));
+  g.resolution = static_cast<int>(c.integer_or("aircraft.surface_resolution", g.resolution));
 }
 
 void read_tune(CaseFile& c, std::array<control::TuneRequest, 4>& tune) {
   constexpr std::array<const char*, 4> names{"throttle", "aileron", "rudder", "elevator"};
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string section = std::string("tune.") + names[i];
-    tune[i].settling_time_s = c.number(section + ".settling_time_s", Bounds::positive());
-    tune[i].step = c.number(section + ".step", Bounds::positive());
+    tune[i].settling_time_s = c.number(section + ".settling_time_s");
+    tune[i].step = c.number(section + ".step");
   }
 }
 
 control::PdGains read_gains(CaseFile& c, const std::string& key) {
-  return control::PdGains{c.number(key + ".kp", Bounds::non_negative()), c.number(key + ".kd", Bounds::non_negative())};
+  return control::PdGains{c.number(key + ".kp"), c.number(key + ".kd")};
 }
-
-// The aircraft starts at altitude 0: a target must lie above it.
-const Bounds above_start{0.0, std::numeric_limits<double>::infinity(), true, "an altitude above the start (0 m)"};
 
 // Every flight key, read and range-checked; the checks that involve the whole case come after
 // the unknown-key check (finish_flight_case).
 flight::FlightCase read_flight_keys(CaseFile& c) {
   flight::FlightCase f;
-  f.mass_kg = c.number("aircraft.mass_kg", Bounds::positive());
-  f.g = c.number_or("aircraft.gravity_mps2", f.g, Bounds::positive());
-  f.start_clearance_m = c.number_or("aircraft.start_clearance_m", f.start_clearance_m, Bounds::non_negative());
+  f.mass_kg = c.number("aircraft.mass_kg");
+  f.g = c.number_or("aircraft.gravity_mps2", f.g);
+  f.start_clearance_m = c.number_or("aircraft.start_clearance_m", f.start_clearance_m);
   read_geometry(c, f.geometry);
 
-  f.law.thrust_coeff = c.number("propellers.thrust_coeff_Ns2", Bounds::positive());
-  f.law.torque_coeff = c.number("propellers.torque_coeff_Nms2", Bounds::positive());
-  f.min_speed_ratio = c.number_or("propellers.min_speed_ratio", f.min_speed_ratio, Bounds::between(0.0, 0.999));
-  f.max_speed_ratio = c.number_or("propellers.max_speed_ratio", f.max_speed_ratio,
-                                  Bounds{1.0, 10.0, true, "a number in (1, 10]"});
-  f.motor_lag_s = c.number_or("propellers.motor_lag_s", f.motor_lag_s, Bounds::non_negative());
+  f.law.thrust_coeff = c.number("propellers.thrust_coeff_Ns2");
+  f.law.torque_coeff = c.number("propellers.torque_coeff_Nms2");
+  f.min_speed_ratio = c.number_or("propellers.min_speed_ratio", f.min_speed_ratio);
+  f.max_speed_ratio = c.number_or("propellers.max_speed_ratio", f.max_speed_ratio);
+  f.motor_lag_s = c.number_or("propellers.motor_lag_s", f.motor_lag_s);
 
-  f.drag.cd_area_m2 = c.number_or("aero.body_drag_area_m2", f.drag.cd_area_m2, Bounds::non_negative());
-  f.drag.air_density_kgpm3 = c.number_or("aero.air_density_kgpm3", f.drag.air_density_kgpm3, Bounds::positive());
+  f.drag.cd_area_m2 = c.number_or("aero.body_drag_area_m2", f.drag.cd_area_m2);
+  f.drag.air_density_kgpm3 = c.number_or("aero.air_density_kgpm3", f.drag.air_density_kgpm3);
 
-  f.interval_s = c.number("control.interval_s", Bounds::positive());
-  const std::string gains = c.choice_or("control.gains", "tuned", {"tuned", "paper_table5", "custom"});
+  f.interval_s = c.number("control.interval_s");
+  const std::string gains = c.choice_or("control.gains", "tuned");
   f.gains = gains == "tuned" ? flight::GainSource::tuned
             : gains == "paper_table5" ? flight::GainSource::paper_table5 : flight::GainSource::custom;
   if (f.gains == flight::GainSource::custom) {
@@ -83,15 +79,15 @@ flight::FlightCase read_flight_keys(CaseFile& c) {
   }
   read_tune(c, f.tune);
 
-  f.target_altitude_m = c.number("flight.target_altitude_m", above_start);
-  f.end_time_s = c.number("flight.end_time_s", Bounds::positive());
-  f.targets.climb_gain_per_s = c.number_or("flight.climb_gain_per_s", f.targets.climb_gain_per_s, Bounds::positive());
-  f.targets.max_climb_speed_mps = c.number_or("flight.max_climb_speed_mps", f.targets.max_climb_speed_mps, Bounds::positive());
-  f.targets.yaw_start_distance_m = c.number_or("flight.yaw_start_distance_m", f.targets.yaw_start_distance_m, Bounds::non_negative());
+  f.target_altitude_m = c.number("flight.target_altitude_m");
+  f.end_time_s = c.number("flight.end_time_s");
+  f.targets.climb_gain_per_s = c.number_or("flight.climb_gain_per_s", f.targets.climb_gain_per_s);
+  f.targets.max_climb_speed_mps = c.number_or("flight.max_climb_speed_mps", f.targets.max_climb_speed_mps);
+  f.targets.yaw_start_distance_m = c.number_or("flight.yaw_start_distance_m", f.targets.yaw_start_distance_m);
   f.targets.yaw_rate_radps = c.number_or("flight.yaw_rate_radps", f.targets.yaw_rate_radps);
   if (c.has("flight.target_change.at_altitude_m") || c.has("flight.target_change.new_target_altitude_m")) {
-    f.change = flight::TargetChange{c.number("flight.target_change.at_altitude_m", Bounds::positive()),
-                                    c.number("flight.target_change.new_target_altitude_m", above_start)};
+    f.change = flight::TargetChange{c.number("flight.target_change.at_altitude_m"),
+                                    c.number("flight.target_change.new_target_altitude_m")};
     if (f.change->at_altitude_m >= f.target_altitude_m) {
       throw c.error_at("flight.target_change.at_altitude_m",
                        fmt::format("the change must come below the first target altitude ({:g} m)", f.target_altitude_m));
@@ -114,6 +110,7 @@ void finish_flight_case(const CaseFile& c, const flight::FlightCase& f) {
 }  // namespace
 
 flight::FlightCase read_flight_case(CaseFile& c) {
+  c.bind_registry(&find_flight_case_key);
   flight::FlightCase f = read_flight_keys(c);
   // The [grid], [cfd] and [propcal] tables belong to `evtol mesh`, the CFD flights and `evtol
   // propcal`; checked here all the same.
@@ -126,6 +123,7 @@ flight::FlightCase read_flight_case(CaseFile& c) {
 }
 
 MeshCase read_mesh_case(CaseFile& c) {
+  c.bind_registry(&find_flight_case_key);
   flight::FlightCase f = read_flight_keys(c);
   const grid::GridParams g = read_grid_params(c);
   MeshCase m{f, g, read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3), read_propcal_settings(c)};

@@ -5,6 +5,8 @@
 // checkpoints go to their own folder, which outlives a failed run.
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -19,6 +21,7 @@
 #include "cfd/checkpoint.hpp"
 #include "cfd/coupled_flight.hpp"
 #include "cfd/flight_flow_series.hpp"
+#include "cfd/restart_inputs.hpp"
 #include "commands.hpp"
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
@@ -36,27 +39,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// What must match between a run and a checkpoint it restarts from: the grid and its cell order
-// (reverse Cuthill–McKee since the flight renumbers its domains; "rcm" refuses the checkpoints
-// of the builds before, in gmsh's order), the mode, the time line and every setting that changes
-// the numbers. Not the end time: nothing before the end
-// depends on it, so a checkpoint can be continued to a later end (or an earlier one, if it is not
-// past it).
-std::uint64_t fingerprint(const cfd::CoupledFlight& f, const flight::FlightCase& c, const flight::PreparedFlight& p) {
-  const cfd::CfdSettings& s = f.settings();
-  const auto& g = p.settings.controller.gains;
-  const std::string text = fmt::format(
-      "rcm|{}|{}|{:a}|{}|{}|{:a}|{:a}|{:a}|{:a}|{}|{}|{}|{}|{:a}|{:a}|{:a}|{}|{:a}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{}|{}|{:a}|{}|{:a}|{:a}",
-      grid::to_string(f.mode()), f.cells(), f.flow_dt_s(), f.spinup_steps(), s.sub_iterations,
-      s.relaxation, s.inner.cfl, s.inner.relative_drop, s.inner.absolute_floor, s.inner.max_iterations,
-      s.inner.min_iterations, s.inner.freeze_limiter_after, s.inner.freeze_limiter_span, s.disk_thickness_m, s.units.speed_mps, s.units.density_kgpm3, static_cast<int>(s.loading) + 2 * (s.swirl ? 1 : 0),
-      c.mass_kg, static_cast<int>(s.flow.limiter), c.target_altitude_m, g.throttle.kp, g.throttle.kd, g.aileron.kp,
-      g.aileron.kd, g.rudder.kp, g.rudder.kd, g.elevator.kp, g.elevator.kd, mgfv::to_string(s.inner.scheme),
-      s.inner.sweep_blocks, s.flow.flux_level, s.inner.krylov_dimension, s.inner.krylov_tolerance,
-      s.interfaces.sliver_fraction);
-  return cfd::fnv1a(text);
-}
 
 std::filesystem::path grid_folder(const std::filesystem::path& given) {
   return std::filesystem::exists(given / "grid" / "outer.msh") ? given / "grid" : given;
@@ -260,6 +242,23 @@ class FlowSeries {
   int pictures_ = 0;
 };
 
+// A fault for the tests of what a killed run leaves (docs/checkpoints.md): with
+// EVTOL_KILL_DURING_CHECKPOINT=K in the environment, the run kills itself with SIGKILL in the
+// middle of writing its K-th checkpoint, as a power cut or the scheduler would.
+class KillDuringCheckpoint {
+ public:
+  KillDuringCheckpoint() {
+    if (const char* v = std::getenv("EVTOL_KILL_DURING_CHECKPOINT")) at_ = std::atol(v);
+  }
+  cfd::WriteProgress hook() {
+    if (at_ <= 0 || ++written_ != at_) return {};
+    return [](std::size_t, std::size_t) { std::raise(SIGKILL); };
+  }
+
+ private:
+  long at_ = 0, written_ = 0;
+};
+
 // When the paper shows the flow (Figs. 10-12): t = 0.72 s and 1.76 s of the climb, and one
 // second into the yaw.
 struct PictureTimes {
@@ -322,7 +321,7 @@ int run_fly_cfd(const FlyOptions& options) {
                name, f.cells(), f.flow_dt_s(), f.intervals_per_block(), f.steps_per_block(), f.spinup_steps(),
                static_cast<double>(f.spinup_steps()) * f.flow_dt_s(), f.total_steps());
 
-  const std::uint64_t print = fingerprint(f, m.flight, prepared);
+  const cfd::RunInputs inputs = cfd::run_inputs(c.resolved(), f, prepared);
   const std::filesystem::path checkpoints =
       options.checkpoint_dir ? *options.checkpoint_dir
                              : std::filesystem::path(out.final_path().string() + ".checkpoints");
@@ -339,10 +338,7 @@ int run_fly_cfd(const FlyOptions& options) {
     } catch (const cfd::CheckpointError& e) {
       throw CaseError(fmt::format("--restart: {}", e.what()));
     }
-    if (cp.fingerprint != print) {
-      throw CaseError(fmt::format("--restart {}: the checkpoint was written by another case, grid or setting "
-                                  "(the run's fingerprint differs)", file.string()));
-    }
+    cfd::check_restart_inputs(file, cp.inputs, inputs);
     if (static_cast<long>(cp.records.size()) > f.total_steps()) {
       throw CaseError(fmt::format("--restart {}: {} steps, more than the run's {}", file.string(), cp.records.size(),
                                   f.total_steps()));
@@ -355,6 +351,7 @@ int run_fly_cfd(const FlyOptions& options) {
   }
 
   FlowSeries series(f);
+  KillDuringCheckpoint kill_point;
   PictureTimes pictures;
   std::optional<double> yaw_start;
   std::vector<double> wall(static_cast<std::size_t>(f.steps_done()), 0.0);
@@ -379,7 +376,7 @@ int run_fly_cfd(const FlyOptions& options) {
       }
       if (m.cfd.checkpoint_every > 0 && n % m.cfd.checkpoint_every == 0) {
         const std::filesystem::path file = checkpoints / cfd::checkpoint_name(n);
-        cfd::write_checkpoint(file, cfd::Checkpoint{print, f.records(), f.flow_state()});
+        cfd::write_checkpoint(file, cfd::Checkpoint{inputs, f.records(), f.flow_state()}, kill_point.hook());
         run.last_checkpoint = file;
       }
       if (seconds_since(last_print) > 2.0 || n == f.total_steps()) {

@@ -1,5 +1,6 @@
 // evtol: the command line. Thin on purpose: it parses flags, hands the case to a subcommand and
 // turns errors into one clear message and an exit code (2 for bad input).
+#include <csignal>
 #include <exception>
 
 #include <CLI/CLI.hpp>
@@ -96,6 +97,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"tiny", "coarse", "paper"}))
       ->default_val("tiny");
   CLI::App* flow_cmd = add_command(app, "flow", "run a nondimensional flow case on a moving grid", flow, "out/flow");
+  evtol::app::KeysOptions keys;
+  CLI::App* keys_cmd = app.add_subcommand("keys", "print the flight case's keys: kind, unit, default, bounds, restart rule");
+  keys_cmd->add_option("--out", keys.out, "write the reference (Markdown) to this file instead");
 
   try {
     app.parse(argc, argv);
@@ -105,6 +109,9 @@ int main(int argc, char** argv) {
   }
 
   install_logger(verbose, quiet);
+  // A file-size limit (ulimit -f) then fails a write with EFBIG, which the writers report with
+  // the file's name, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     if (*tune_cmd) return evtol::app::run_tune(tune);
     if (*fly_cmd) return evtol::app::run_fly(fly);
@@ -114,6 +121,7 @@ int main(int argc, char** argv) {
     }
     if (*flow_cmd) return evtol::app::run_flow(flow);
     if (*propcal_cmd) return evtol::app::run_propcal(propcal);
+    if (*keys_cmd) return evtol::app::run_keys(keys);
   } catch (const evtol::app::CaseError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return evtol::app::bad_input;

@@ -2,6 +2,7 @@
 // An output folder that never looks complete before it is: everything is written into a hidden
 // sibling folder, renamed onto the requested name only by commit(). A run that fails or is
 // interrupted leaves the previous results (if any) untouched and removes its partial folder.
+// A folder that holds an earlier run's results is named in the log when the run starts.
 #include <filesystem>
 
 namespace evtol::app {
@@ -20,11 +21,14 @@ class OutputDir {
   void commit();
 
   [[nodiscard]] const std::filesystem::path& final_path() const { return final_; }
+  /// Whether the final folder held earlier results when this one was made.
+  [[nodiscard]] bool replaces_previous() const { return replaces_; }
 
  private:
   std::filesystem::path final_;
   std::filesystem::path partial_;
   bool committed_ = false;
+  bool replaces_ = false;
 };
 
 }  // namespace evtol::app

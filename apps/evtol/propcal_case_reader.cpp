@@ -6,20 +6,19 @@ namespace evtol::app {
 
 PropcalRun read_propcal_settings(CaseFile& c) {
   PropcalRun r;
-  const Bounds pos = Bounds::positive();
-  r.speed_ratios = c.numbers_or("propcal.speed_ratios", r.speed_ratios, Bounds{0.0, 3.0, true, "a ratio in (0, 3]"});
-  r.rotor_turn_deg = c.number_or("propcal.rotor_turn_deg", r.rotor_turn_deg, Bounds{0.0, 90.0, true, "an angle in (0, 90] deg"});
-  r.spinup_revolutions = c.number_or("propcal.spinup_revolutions", r.spinup_revolutions, Bounds::non_negative());
-  r.revolutions = c.number_or("propcal.revolutions", r.revolutions, pos);
-  r.average_revolutions = c.number_or("propcal.average_revolutions", r.average_revolutions, pos);
+  r.speed_ratios = c.numbers_or("propcal.speed_ratios", r.speed_ratios);
+  r.rotor_turn_deg = c.number_or("propcal.rotor_turn_deg", r.rotor_turn_deg);
+  r.spinup_revolutions = c.number_or("propcal.spinup_revolutions", r.spinup_revolutions);
+  r.revolutions = c.number_or("propcal.revolutions", r.revolutions);
+  r.average_revolutions = c.number_or("propcal.average_revolutions", r.average_revolutions);
   if (r.revolutions < r.spinup_revolutions + r.average_revolutions) {
     throw c.error_at("propcal.revolutions",
                      fmt::format("{:g} revolutions cannot hold the spin-up ({:g}) and the revolutions averaged ({:g})",
                                  r.revolutions, r.spinup_revolutions, r.average_revolutions));
   }
-  r.far_field.radius_R = c.number_or("propcal.far_field_radius_R", r.far_field.radius_R, Bounds{1.0, 1e3, true, "a number > 1"});
-  r.far_field.above_R = c.number_or("propcal.far_field_above_R", r.far_field.above_R, pos);
-  r.far_field.below_R = c.number_or("propcal.far_field_below_R", r.far_field.below_R, pos);
+  r.far_field.radius_R = c.number_or("propcal.far_field_radius_R", r.far_field.radius_R);
+  r.far_field.above_R = c.number_or("propcal.far_field_above_R", r.far_field.above_R);
+  r.far_field.below_R = c.number_or("propcal.far_field_below_R", r.far_field.below_R);
   return r;
 }
 

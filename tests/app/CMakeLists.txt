@@ -17,6 +17,11 @@ endforeach()
 evtol_cli_test(version CODE 0 REGEX "VTK 9\\.1.*gmsh 4\\.8" ARGS --version)
 evtol_cli_test("tune writes json and png" CODE 0 OUT ${_work}/tune FILES tune.json tune.png
                ARGS tune --out ${_work}/tune)
+# A second run into the same folder says that it replaces the first one's results.
+evtol_cli_test("tune says it replaces an earlier run's results" CODE 0 REGEX "tune holds an earlier run's results"
+               ARGS tune --out ${_work}/tune)
+set_tests_properties("cli: tune writes json and png" PROPERTIES FIXTURES_SETUP tune_out)
+set_tests_properties("cli: tune says it replaces an earlier run's results" PROPERTIES FIXTURES_REQUIRED tune_out)
 evtol_cli_test("tune with an override" CODE 0 OUT ${_work}/tune-set FILES tune.json tune.png
                ARGS tune --set propellers.motor_lag_s=0.02 --out ${_work}/tune-set)
 evtol_cli_test("unknown key" CODE 2 OUT ${_work}/bad1
@@ -36,6 +41,14 @@ evtol_cli_test("bad override" CODE 2 OUT ${_work}/bad5
 evtol_cli_test("unknown override" CODE 2 OUT ${_work}/bad6 REGEX "--set tune\\.yaw\\.step=1: unknown key 'tune\\.yaw\\.step'"
                ARGS tune --set tune.yaw.step=1 --out ${_work}/bad6)
 evtol_cli_test("missing case file" CODE 2 REGEX "CASE" ARGS tune ${_cases}/no_such_case.toml)
+# The case-key reference in docs/ is what this build generates from its registry.
+evtol_cli_test("keys writes the case-key reference" CODE 0 REGEX "wrote .*case-keys\\.md"
+               ARGS keys --out ${_work}/case-keys.md)
+set_tests_properties("cli: keys writes the case-key reference" PROPERTIES FIXTURES_SETUP case_keys)
+add_test(NAME "cli: docs/case-keys.md is the generated reference"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/docs/case-keys.md ${_work}/case-keys.md)
+set_tests_properties("cli: docs/case-keys.md is the generated reference" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED case_keys)
 evtol_cli_test("flow without a case says it needs one" CODE 3 REGEX "not available in this build" ARGS flow)
 # The CFD flight on the tiny disk grid, a few flow steps (the spin-up and the first of the
 # flight), with a checkpoint; then the same run restarted from it must write the same history.
@@ -97,10 +110,36 @@ add_test(NAME "cli: fly --aero disk restarted at its own end has no rate in its 
 set_tests_properties("cli: fly --aero disk restarted at its own end has no rate in its summary" PROPERTIES
                      LABELS unit FIXTURES_REQUIRED fly_disk_at_end)
 evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT ${_work}/fly-disk-other
-               REGEX "another case, grid or setting"
+               REGEX "step_00000010\\.ckpt: the checkpoint was written with other inputs: cfd\\.inner_max_iterations \\(checkpoint 45, this run 29\\); a restart may change only flight\\.end_time_s, cfd\\.output_every, cfd\\.checkpoint_every"
                ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=29 --restart ${_work}/fly-disk-checkpoints
                     --out ${_work}/fly-disk-other)
 set_tests_properties("cli: fly --aero disk refuses a checkpoint of another run" PROPERTIES FIXTURES_REQUIRED fly_disk)
+# Keys the fingerprint of the builds before did not hold: each is refused by name, two at once.
+evtol_cli_test("fly --aero disk refuses a changed footprint speed and speed limit" CODE 2 OUT ${_work}/fly-disk-other2
+               REGEX "cfd\\.footprint_speed_mps \\(checkpoint 10, this run 12\\); propellers\\.max_speed_ratio \\(checkpoint 1\\.6, this run 1\\.7\\)"
+               ARGS fly --aero disk ${_cfd_short} --set cfd.footprint_speed_mps=12 --set propellers.max_speed_ratio=1.7
+                    --restart ${_work}/fly-disk-checkpoints --out ${_work}/fly-disk-other2)
+set_tests_properties("cli: fly --aero disk refuses a changed footprint speed and speed limit" PROPERTIES
+                     FIXTURES_REQUIRED fly_disk)
+# What a restart may change: how often it writes flow fields and checkpoints.
+evtol_cli_test("fly --aero disk restarts with other output intervals" CODE 0 OUT ${_work}/fly-disk-intervals
+               FILES history.csv REGEX "restarted from .*step_00000010"
+               ARGS fly --aero disk ${_cfd_short} --set cfd.output_every=2 --set cfd.checkpoint_every=3
+                    --restart ${_work}/fly-disk-checkpoints --checkpoints ${_work}/fly-disk-intervals-checkpoints
+                    --out ${_work}/fly-disk-intervals)
+add_test(NAME "cli: fly --aero disk restarted with other output intervals has the same history"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${_work}/fly-disk/history.csv ${_work}/fly-disk-intervals/history.csv)
+set_tests_properties("cli: fly --aero disk restarts with other output intervals" PROPERTIES FIXTURES_REQUIRED fly_disk
+                     FIXTURES_SETUP fly_disk_intervals)
+set_tests_properties("cli: fly --aero disk restarted with other output intervals has the same history" PROPERTIES
+                     LABELS unit FIXTURES_REQUIRED "fly_disk;fly_disk_intervals")
+# Killed with SIGKILL in a checkpoint write and at a random moment, restarted each time: the
+# history of the uninterrupted run above (its grid, a checkpoint every step).
+add_test(NAME "cli: fly --aero disk killed twice and restarted has the uninterrupted history"
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart_test.sh $<TARGET_FILE:evtol_app> ${_work}/fly-disk-killed
+                 ${_work}/fly-disk/grid ${_work}/fly-disk/history.csv ${_cfd_short} --set cfd.checkpoint_every=1)
+set_tests_properties("cli: fly --aero disk killed twice and restarted has the uninterrupted history" PROPERTIES
+                     LABELS unit FIXTURES_REQUIRED fly_disk RESOURCE_LOCK display)
 evtol_cli_test("fly --aero disk refuses sub-iterations below zero" CODE 2 OUT ${_work}/fly-disk-bad
                REGEX "cfd\\.sub_iterations"
                ARGS fly --aero disk --set cfd.sub_iterations=0 --out ${_work}/fly-disk-bad)

@@ -1,7 +1,9 @@
 # The coupled CFD flight's pieces: the domains' motions for a pose (unit, no mesh) and the
 # aircraft's domain tree on the tiny grid, built in the test (unit, a few seconds).
-evtol_catch_test(cfd_tests SOURCES domain_motion_test.cpp aircraft_tree_test.cpp propeller_law_fit_test.cpp LIBS evtol_cfd LABELS unit)
-target_compile_definitions(cfd_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes")
+evtol_catch_test(cfd_tests SOURCES domain_motion_test.cpp aircraft_tree_test.cpp propeller_law_fit_test.cpp
+                 checkpoint_test.cpp restart_inputs_test.cpp LIBS evtol_cfd LABELS unit)
+target_compile_definitions(cfd_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes"
+  EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
 evtol_catch_test(cfd_coupled_tests SOURCES coupled_flight_test.cpp LIBS evtol_cfd LABELS unit)
 target_compile_definitions(cfd_coupled_tests PRIVATE EVTOL_CFD_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes"
   EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")

@@ -123,17 +123,19 @@ TEST_CASE("a restart from a checkpoint reproduces the flight bit for bit", "[cfd
   const cfd::CfdSettings settings = disk_settings();
   const long at = 20, steps = 26;  // the checkpoint after the release, inside a control interval
   const std::filesystem::path file = s.dir / cfd::checkpoint_name(at);
+  const cfd::RunInputs inputs{{{"cfd.courant", "0.5"}}, {{"cells", "1234"}}};
 
   cfd::CoupledFlight whole = s.flight(settings);
   while (whole.steps_done() < steps) {
     (void)whole.step();
-    if (whole.steps_done() == at) cfd::write_checkpoint(file, cfd::Checkpoint{42, whole.records(), whole.flow_state()});
+    if (whole.steps_done() == at) cfd::write_checkpoint(file, cfd::Checkpoint{inputs, whole.records(), whole.flow_state()});
   }
   REQUIRE(std::filesystem::exists(file));
   REQUIRE_FALSE(std::filesystem::exists(file.string() + ".tmp"));
 
   const cfd::Checkpoint cp = cfd::read_checkpoint(file);
-  CHECK(cp.fingerprint == 42);
+  CHECK(cp.inputs.case_keys == inputs.case_keys);
+  CHECK(cp.inputs.derived == inputs.derived);
   REQUIRE(cp.records.size() == static_cast<std::size_t>(at));
   cfd::CoupledFlight resumed = s.flight(settings);
   for (const cfd::FlowStepRecord& r : cp.records) resumed.replay(r);

@@ -57,7 +57,7 @@ TEST_CASE("composed through the tree, the body domain carries the aircraft's pos
   CHECK((m[1].rotation * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm() < 1e-12);
   // A point of the aircraft (a rotor centre, the nose) goes where the aircraft takes it.
   const Eigen::Matrix3d att = pose.attitude.toRotationMatrix();
-  for (const Eigen::Vector3d x : {l.props[4].centre, Eigen::Vector3d(l.centre_of_mass + Eigen::Vector3d(1.5, 0.0, 0.0))}) {
+  for (const Eigen::Vector3d& x : {l.props[4].centre, Eigen::Vector3d(l.centre_of_mass + Eigen::Vector3d(1.5, 0.0, 0.0))}) {
     const Eigen::Vector3d expected = pose.centre_of_mass_m + att * (x - l.centre_of_mass);
     CHECK((p[2].apply(x / length) * length - expected).norm() < 1e-10);
   }

@@ -1,0 +1,52 @@
+#pragma once
+// The registry of the flight case's keys (the one case file that `evtol fly`, `tune`, `mesh` and
+// `propcal` read): each key's name, kind, unit, accepted values, what it means and whether a
+// restart from a checkpoint may change it. The readers take a key's bounds from here, so the
+// checks, the key reference (`evtol keys`, docs/case-keys.md) and the restart rule
+// (cfd/checkpoint.hpp) cannot drift apart. Defaults are not kept here: they are the settings
+// structs' own (the libraries' defaults), and CaseFile records them as the readers pass them.
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "case_file.hpp"
+
+namespace evtol::app {
+
+enum class KeyKind { number, integer, boolean, choice, text, vector3, numbers };
+
+[[nodiscard]] std::string_view to_string(KeyKind kind);
+
+/// Whether a restart from a checkpoint may run with another value of the key.
+enum class OnRestart {
+  refuse,      // changes the numbers of the flight: a restart with another value is refused
+  may_change,  // nothing before the end depends on it (the end time, how often files are written)
+  not_flown,   // read with the case but not used by the flight (`evtol propcal`'s keys)
+};
+
+struct KeySpec {
+  std::string name;                  // dotted: "cfd.courant"
+  KeyKind kind = KeyKind::number;
+  std::string unit;                  // SI, "" for a pure number, "L" for lengths in L
+  Bounds bounds;                     // numbers, integers and the elements of vectors and arrays
+  std::vector<std::string> choices;  // KeyKind::choice
+  OnRestart restart = OnRestart::refuse;
+  std::string what;                  // one line for the key reference
+};
+
+/// Every key of the flight case, in the order of the reference (by table).
+[[nodiscard]] std::span<const KeySpec> flight_case_keys();
+
+/// The key's entry, or null (CaseFile::Registry).
+[[nodiscard]] const KeySpec* find_flight_case_key(std::string_view name);
+/// The key's entry; std::logic_error for a name that is not registered (a reader's mistake,
+/// which the tests that read the default case catch).
+[[nodiscard]] const KeySpec& flight_case_key(std::string_view name);
+
+/// The key reference as Markdown (docs/case-keys.md): one table per case table, with each
+/// key's kind, unit, default (as the readers pass it when `c` read the case; "required" for a
+/// key without one), accepted values, restart rule and meaning.
+[[nodiscard]] std::string case_key_reference(const CaseFile& c);
+
+}  // namespace evtol::app
