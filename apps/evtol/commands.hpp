@@ -12,6 +12,7 @@ struct CommandOptions {
   std::optional<std::filesystem::path> case_path;  // none: the embedded default case
   std::filesystem::path out_dir;
   std::vector<std::string> overrides;              // `--set key=value`
+  bool figures = true;                             // false: --no-figures
 };
 
 /// Exit codes shared by all subcommands.
@@ -28,6 +29,7 @@ struct FlyOptions {
   std::optional<std::filesystem::path> grid_dir;            // ... or one of `evtol mesh`
   std::optional<std::filesystem::path> restart;             // a checkpoint file or folder
   std::optional<std::filesystem::path> checkpoint_dir;      // default: OUT.checkpoints
+  bool figures = true;                                      // false: --no-figures
 };
 
 /// `evtol mesh`: the eleven-domain grid of a case at a resolution preset.
@@ -38,6 +40,7 @@ struct MeshOptions {
   std::string preset = "tiny";   // tiny, coarse, paper
   std::string aero = "blades";   // blades, disk
   bool gmsh_messages = false;    // gmsh's own output (with --verbose)
+  bool figures = true;           // false: --no-figures
 };
 
 /// `evtol propcal`: the propeller-law constants of the grid's blades.

@@ -194,12 +194,13 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
 // domain) and the pictures of it.
 class FlowSeries {
  public:
-  explicit FlowSeries(const cfd::CoupledFlight& f) : series_(f) {}
+  FlowSeries(const cfd::CoupledFlight& f, bool drawing) : series_(f), drawing_(drawing) {}
   void write(const OutputDir& out, const cfd::CoupledFlight& f) { series_.write(out, f); }
   void finish(const OutputDir& out) const { series_.finish(out); }
   // The paper's Figs. 10-12 for the current state: figures/flow_<label>_iso.png (|u| = 10 m/s)
   // and figures/flow_<label>_slice.png (the speed through the front port pair's axis).
   void pictures(const OutputDir& out, const cfd::CoupledFlight& f, const std::string& label) {
+    if (!drawing_) return;
     const Eigen::Matrix3Xd x = series_.update(f);
     const double t = f.time_s();
     // The aircraft's walls at the pose, one list per wall tag, in one pass over the faces.
@@ -239,6 +240,7 @@ class FlowSeries {
 
  private:
   cfd::FlightFlowSeries series_;
+  bool drawing_;
   int pictures_ = 0;
 };
 
@@ -291,7 +293,7 @@ int run_fly_cfd(const FlyOptions& options) {
     }
   }();
   const grid::GridLayout layout = case_layout(m, c.source());
-  const HeldDisplay display = require_display("fly");
+  const FigureDisplay display = open_figure_display("fly", options.figures);
 
   OutputDir out(options.out_dir);
   RunRecord run;
@@ -350,7 +352,7 @@ int run_fly_cfd(const FlyOptions& options) {
     spdlog::info("restarted from {} after {} flow steps (t = {:.4f} s)", file.string(), f.steps_done(), f.time_s());
   }
 
-  FlowSeries series(f);
+  FlowSeries series(f, display.drawing());
   KillDuringCheckpoint kill_point;
   PictureTimes pictures;
   std::optional<double> yaw_start;
@@ -430,7 +432,7 @@ int run_fly_cfd(const FlyOptions& options) {
                                }});
   write_flow_steps(f, wall, out.file("flow_steps.csv"));
   write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
-  write_figures({NamedHistory{name, &all}}, out);
+  if (display.drawing()) write_figures({NamedHistory{name, &all}}, out);
   out.commit();
   const std::optional<double> rate = wall_per_simulated_s(f, run);
   fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s ({})\n", name,
@@ -438,8 +440,8 @@ int run_fly_cfd(const FlyOptions& options) {
              rate ? fmt::format("{:.0f} s per simulated second", *rate) : std::string("no flow step solved in this run"));
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
              max_footprint(f.records()));
-  fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json, figures/, flow/{})\n", out.final_path().string(),
-             options.grid_dir ? "" : ", grid/");
+  fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json{}, flow/{})\n", out.final_path().string(),
+             display.drawing() ? ", figures/" : "", options.grid_dir ? "" : ", grid/");
   if (run.status != "completed") {
     fmt::print(stderr, "error: the flow {}: {}\n", run.status, run.message);
     return failure;

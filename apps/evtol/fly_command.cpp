@@ -285,7 +285,7 @@ int run_fly(const FlyOptions& options) {
       if (cases[k].name == cases[i].name) throw CaseError("two cases share the name '" + cases[i].name + "'");
     }
   }
-  const HeldDisplay display = require_display("fly");
+  const FigureDisplay display = open_figure_display("fly", options.figures);
   for (const FlownCase& f : cases) {
     log_aircraft(f);
     warn_unreachable_yaw(f);
@@ -300,10 +300,10 @@ int run_fly(const FlyOptions& options) {
   }
   std::vector<NamedHistory> named;
   for (const FlownCase& f : cases) named.push_back({f.name, &f.history});
-  write_figures(named, out);
+  if (display.drawing()) write_figures(named, out);
   out.commit();
   for (const FlownCase& f : cases) print_summary(f);
-  fmt::print("\nwrote {} (history.csv, summary.json, figures/)\n", out.final_path().string());
+  fmt::print("\nwrote {} (history.csv, summary.json{})\n", out.final_path().string(), display.drawing() ? ", figures/" : "");
   return ok;
 }
 

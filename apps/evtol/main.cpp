@@ -31,6 +31,13 @@ CLI::App* add_command(CLI::App& app, const std::string& name, const std::string&
   return sub;
 }
 
+// Figures need an X server (one of the command's own when none is set, display_check.hpp); a
+// run on a cluster node may want none at all.
+void add_no_figures(CLI::App* command, bool& figures) {
+  command->add_flag_callback("--no-figures", [&figures] { figures = false; },
+                             "write no figures (the numbers are the same)");
+}
+
 void install_logger(bool verbose, bool quiet) {
   auto logger = spdlog::stderr_color_mt("evtol");
   logger->set_pattern("%^[%l]%$ %v");
@@ -73,8 +80,10 @@ int main(int argc, char** argv) {
   fly_cmd->add_option("--restart", fly.restart, "CFD: continue from a checkpoint (a file, or a folder: its latest)")
       ->check(CLI::ExistingPath);
   fly_cmd->add_option("--checkpoints", fly.checkpoint_dir, "CFD: where checkpoints go (default: OUT.checkpoints)");
+  add_no_figures(fly_cmd, fly.figures);
   CLI::App* tune_cmd = add_command(app, "tune", "tune the PD gains on the linear SISO models (Eqs. 9-14)", tune,
                                    "out/tune");
+  add_no_figures(tune_cmd, tune.figures);
   CLI::App* mesh_cmd = app.add_subcommand("mesh", "generate the eleven-domain grid of the aircraft");
   mesh_cmd->add_option("CASE", mesh.case_path, "TOML case file (default: the embedded alt12 case)")
       ->check(CLI::ExistingFile);
@@ -90,12 +99,14 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--aero", mesh.aero, "propeller domains: blades (resolved rotors) or disk (empty, for actuator disks)")
       ->check(CLI::IsMember({"blades", "disk"}))
       ->default_val("blades");
+  add_no_figures(mesh_cmd, mesh.figures);
   evtol::app::PropcalOptions propcal;
   CLI::App* propcal_cmd = add_command(
       app, "propcal", "fit the propeller law (Eqs. 15-16) to the grid's own blades in still air", propcal, "out/propcal");
   propcal_cmd->add_option("--preset", propcal.preset, "grid resolution of the propeller domain: tiny, coarse, paper")
       ->check(CLI::IsMember({"tiny", "coarse", "paper"}))
       ->default_val("tiny");
+  add_no_figures(propcal_cmd, propcal.figures);
   CLI::App* flow_cmd = add_command(app, "flow", "run a nondimensional flow case on a moving grid", flow, "out/flow");
   evtol::app::KeysOptions keys;
   CLI::App* keys_cmd = app.add_subcommand("keys", "print the flight case's keys: kind, unit, default, bounds, restart rule");

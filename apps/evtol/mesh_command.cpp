@@ -141,7 +141,7 @@ int run_mesh(const MeshOptions& options) {
                                  : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
   c.apply_overrides(options.overrides);
   const MeshCase m = read_mesh_case(c);
-  const HeldDisplay display = require_display("mesh");
+  const FigureDisplay display = open_figure_display("mesh", options.figures);
   const auto preset = grid::parse_preset(options.preset);
   const auto mode = grid::parse_aero_mode(options.aero);
   if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
@@ -261,7 +261,7 @@ int run_mesh(const MeshOptions& options) {
   view.aircraft_size_m = layout.geometry.envelope_m.maxCoeff();
   view.rotor_centre = layout.props[4].centre;  // propeller 5, front port upper
   view.rotor_radius_m = layout.geometry.rotor.radius_m;
-  grid::write_surface_png(walls, view, out.file("aircraft_surface.png"));
+  if (display.drawing()) grid::write_surface_png(walls, view, out.file("aircraft_surface.png"));
   out.commit();
 
   spdlog::info("{:>8} {:>10}  {}", "domain", "cells", "smallest cell / worst quality");

@@ -118,7 +118,7 @@ int run_propcal(const PropcalOptions& options) {
   } catch (const grid::GridError& e) {
     throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
   }
-  const HeldDisplay display = require_display("propcal");
+  const FigureDisplay display = open_figure_display("propcal", options.figures);
 
   OutputDir out(options.out_dir);
   const std::filesystem::path grid_dir = out.file("grid/prop.msh").parent_path();
@@ -187,7 +187,7 @@ int run_propcal(const PropcalOptions& options) {
   const cfd::PropellerLawFit fit = cfd::fit_propeller_law(results, cs.units);
 
   write_steps_csv(out.file("propcal_steps.csv"), runs);
-  write_figure(out.file("propcal.png"), runs);
+  if (display.drawing()) write_figure(out.file("propcal.png"), runs);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   JsonWriter j;
   j.begin_object();

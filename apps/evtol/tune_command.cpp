@@ -85,7 +85,7 @@ int run_tune(const CommandOptions& options) {
                                  : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
   c.apply_overrides(options.overrides);
   flight::FlightCase fc = read_flight_case(c);
-  const HeldDisplay display = require_display("tune");
+  const FigureDisplay display = open_figure_display("tune", options.figures);
   fc.gains = flight::GainSource::tuned;  // tuning is what this command is for
   spdlog::info("case: {}", c.source());
   const flight::PreparedFlight p = [&] {
@@ -164,7 +164,7 @@ int run_tune(const CommandOptions& options) {
     fig.panels.push_back(std::move(output));
     fig.panels.push_back(std::move(handling));
   }
-  write_png(fig, out.file("tune.png"));
+  if (display.drawing()) write_png(fig, out.file("tune.png"));
 
   // The paper's Fig. 6: the linear model against the 6-DOF flight, climb speed and yaw rate.
   Figure fig6;
@@ -182,7 +182,7 @@ int run_tune(const CommandOptions& options) {
     panel.series.push_back({"6-DOF flight", t6, y6, true});
     fig6.panels.push_back(std::move(panel));
   }
-  write_png(fig6, out.file("fig6_model_vs_flight.png"));
+  if (display.drawing()) write_png(fig6, out.file("fig6_model_vs_flight.png"));
   out.commit();
 
   fmt::print("hover speed w0 = {:.2f} rad/s ({:.0f} rpm); speed limits {:.1f} .. {:.1f} rad/s\n", w0,
@@ -196,7 +196,8 @@ int run_tune(const CommandOptions& options) {
                r.plant.gain, r.tuned.gains.kp, r.tuned.gains.kd, s.rise_time_s, s.settling_time_s,
                100.0 * s.overshoot_fraction, s.peak_abs_handling);
   }
-  fmt::print("wrote {}/tune.json, tune.png and fig6_model_vs_flight.png\n", out.final_path().string());
+  fmt::print("wrote {}/tune.json{}\n", out.final_path().string(),
+             display.drawing() ? ", tune.png and fig6_model_vs_flight.png" : "");
   return ok;
 }
 

@@ -235,13 +235,40 @@ evtol_cli_test("propcal refuses a far field too small for the propeller" CODE 2 
                REGEX "\\[propcal\\] the far-field cylinder .* leaves .* m around the propeller cylinder and hub"
                ARGS propcal --set propcal.far_field_radius_R=1.1 --out ${_work}/propcal-bad3)
 
-# Without an X server the drawing commands stop at once with what to do (VTK would crash).
-foreach(cmd tune fly mesh propcal)
-  add_test(NAME "cli: ${cmd} without an X display says so" COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY
-           $<TARGET_FILE:evtol_app> ${cmd} --out ${_work}/no-display-${cmd})
-  set_tests_properties("cli: ${cmd} without an X display says so" PROPERTIES LABELS unit
-                       PASS_REGULAR_EXPRESSION "evtol ${cmd}: no X server to draw the figures with \\(DISPLAY is not set\\); run it as `xvfb-run -a")
-endforeach()
+# Without an X server the drawing commands start a virtual one of their own and draw; without
+# Xvfb either (no PATH to it) they say so in one line and write everything but the figures; with
+# --no-figures they draw nothing. The numbers are the same each way.
+function(evtol_no_display_test name)
+  cmake_parse_arguments(ARG "" "ENV;REGEX;OUT" "FILES;ARGS" ${ARGN})
+  string(REPLACE ";" "|" cmd "$<TARGET_FILE:evtol_app>;${ARG_ARGS}")
+  string(REPLACE ";" "|" files "${ARG_FILES}")
+  add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${ARG_ENV}
+           ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECT_CODE=0 "-DEXPECT_REGEX=${ARG_REGEX}" -DOUT_DIR=${ARG_OUT}
+           "-DEXPECT_FILES=${files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+  set_tests_properties("cli: ${name}" PROPERTIES LABELS unit)
+endfunction()
+evtol_no_display_test("tune without an X display draws on a virtual one" OUT ${_work}/no-display-tune
+                      REGEX "wrote .*tune\\.json, tune\\.png" FILES tune.json tune.png fig6_model_vs_flight.png
+                      ARGS tune --out ${_work}/no-display-tune)
+evtol_no_display_test("fly without an X display draws on a virtual one" OUT ${_work}/no-display-fly
+                      REGEX "summary\\.json, figures/" FILES history.csv figures/altitude_yaw.png
+                      ARGS fly --set flight.end_time_s=2 --out ${_work}/no-display-fly)
+evtol_no_display_test("tune without an X display or Xvfb skips its figures with a warning" ENV PATH=/nonexistent
+                      OUT ${_work}/no-xvfb-tune FILES tune.json
+                      REGEX "wrote [^\n]*tune\\.json\n.*warning.*evtol tune: no X server to draw the figures with \\(DISPLAY is not set\\) and no Xvfb could be started"
+                      ARGS tune --out ${_work}/no-xvfb-tune)
+evtol_no_display_test("fly --no-figures draws nothing" OUT ${_work}/no-figures-fly FILES history.csv summary.json
+                      REGEX "wrote [^\n]*\\(history\\.csv, summary\\.json\\)"
+                      ARGS fly --no-figures --set flight.end_time_s=2 --out ${_work}/no-figures-fly)
+# The figures do not change the numbers: the history with and without them is the same.
+evtol_cli_test("fly with its figures for the comparison" CODE 0 OUT ${_work}/figures-fly FILES figures/altitude_yaw.png
+               ARGS fly --set flight.end_time_s=2 --out ${_work}/figures-fly)
+add_test(NAME "cli: fly --no-figures has the history of a run with figures"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${_work}/no-figures-fly/history.csv ${_work}/figures-fly/history.csv)
+set_tests_properties("cli: fly --no-figures draws nothing" PROPERTIES FIXTURES_SETUP no_figures_fly)
+set_tests_properties("cli: fly with its figures for the comparison" PROPERTIES FIXTURES_SETUP figures_fly)
+set_tests_properties("cli: fly --no-figures has the history of a run with figures" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED "no_figures_fly;figures_fly")
 evtol_cli_test("fly --aero disk refuses a sliver fraction above one half" CODE 2 OUT ${_work}/fly-disk-bad-sliver
                REGEX "cfd\\.interface_sliver_fraction.*a fraction in \\[0, 0\\.5\\]"
                ARGS fly --aero disk --set cfd.interface_sliver_fraction=0.7 --out ${_work}/fly-disk-bad-sliver)
