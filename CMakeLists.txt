@@ -15,6 +15,7 @@ option(EVTOL_BUILD_APPS "Build the evtol command line" ON)
 option(EVTOL_BUILD_TESTS "Build the tests" ON)
 option(EVTOL_BUILD_BENCH "Build the benchmarks" ON)
 option(EVTOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EVTOL_FUZZ "Build the libFuzzer targets of fuzz/ (clang, with the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(EvtolWarnings)
@@ -65,6 +66,10 @@ if(EVTOL_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2.13 REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(EVTOL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(EVTOL_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")

@@ -37,3 +37,44 @@ evtol_build() {
 evtol_with_display() {
   if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1920x1080x24" "$@"; fi
 }
+
+# The sanitizers' pass of the test command (docs/reliability.md): the `asan` preset
+# (AddressSanitizer + UBSan, Debug) builds the libraries' and the app core's unit-test programs
+# and runs them. Left out, to keep the whole test command within its time: the command-line tests
+# (the `evtol` program), the coupled CFD flights (cfd_coupled_tests) and the grid generation
+# (grid_mesh_tests), and the six unit tests that take over 20 s each under the sanitizers (EVTOL_
+# ASAN_SLOW: 24 s to 6 min each, 14 minutes together, measured); the code they run is in large
+# part the same that the other tests of these programs exercise.
+EVTOL_ASAN_PROGRAMS="rigid_tests control_tests mgfv_tests sliding_tests flight_tests grid_layout_tests app_tests cfd_tests"
+EVTOL_ASAN_SLOW="the flux level damps an unresolved acoustic wave|the implicit inner schemes and the Runge-Kutta march converge|a uniform flow stays uniform to round-off on a deforming, rotating tetrahedral|the aircraft's interfaces close while the rotors spin|a step that starts below the floor keeps|in a closed box the totals change only by"
+evtol_asan_tests() {
+  cd "$EVTOL_ROOT" || exit 1
+  [ -f build/asan/CMakeCache.txt ] || cmake --preset asan -DEVTOL_BUILD_BENCH=OFF
+  # shellcheck disable=SC2086
+  cmake --build --preset asan --target $EVTOL_ASAN_PROGRAMS
+  evtol_with_display ctest --preset asan -j2 -L unit -R "^($(echo $EVTOL_ASAN_PROGRAMS | tr ' ' '|')):" \
+    -E "$EVTOL_ASAN_SLOW"
+}
+
+# The fuzz targets' 30-second smoke runs (scripts/fuzz), when clang is there; libFuzzer and
+# clang's OpenMP come from Debian (installed as root when missing, else the pass is skipped).
+EVTOL_FUZZ_PACKAGES="libfuzzer-14-dev libomp-14-dev"
+evtol_fuzz_smoke() {
+  if ! command -v clang++ > /dev/null 2>&1; then
+    echo "evtol: no clang++, so no fuzz smoke runs (install clang for them)"
+    return 0
+  fi
+  missing=""
+  for p in $EVTOL_FUZZ_PACKAGES; do
+    dpkg-query -W -f='${Status}\n' "$p" 2>/dev/null | grep -q 'install ok installed' || missing="$missing $p"
+  done
+  if [ -n "$missing" ]; then
+    if [ "$(id -u)" -ne 0 ]; then
+      echo "evtol: no fuzz smoke runs: install$missing (as root) for them"
+      return 0
+    fi
+    # shellcheck disable=SC2086
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+  fi
+  "$EVTOL_ROOT/scripts/fuzz" 30
+}

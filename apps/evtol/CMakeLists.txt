@@ -36,7 +36,7 @@ evtol_warnings(evtol_grid)
 # The app's own plumbing (cases, output folders, JSON), kept apart so tests can link it.
 add_library(evtol_app_core STATIC case_file.cpp case_keys.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
   grid/grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp gmsh_mesh_reader.cpp vtu_mesh_reader.cpp
-  flow_output.cpp)
+  flow_output.cpp flow_case.cpp flow_tree_case.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol_flight evtol::mgfv evtol::sliding tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE Gmsh::Gmsh spdlog::spdlog VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
@@ -63,8 +63,6 @@ add_executable(evtol_app
   flow_picture.cpp
   case_layout.cpp
   flow_command.cpp
-  flow_case.cpp
-  flow_tree_case.cpp
   flow_tree_grid.cpp
   mesh_command.cpp
   propcal_command.cpp

@@ -48,6 +48,7 @@ int vtk_type(mgfv::CellType t) {
 void write_text(const std::filesystem::path& path, std::string_view text) {
   std::ofstream out(path, std::ios::binary);
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 

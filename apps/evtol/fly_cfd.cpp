@@ -71,6 +71,7 @@ void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wa
   }
   std::ofstream out(path, std::ios::binary);
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
@@ -187,6 +188,7 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.end_object();
   std::ofstream out(path);
   out << j.str();
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 

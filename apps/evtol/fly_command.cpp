@@ -134,6 +134,7 @@ void write_history(const std::vector<flight::FlightSample>& history, double star
   }
   std::ofstream out(path, std::ios::binary);
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
@@ -194,6 +195,7 @@ void write_summary(const FlownCase& f, const std::string& aero, const std::files
   j.end_object();
   std::ofstream out(path);
   out << j.str();
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 

@@ -253,7 +253,7 @@ int run_mesh(const MeshOptions& options) {
   {
     std::ofstream f(out.file("mesh_report.json"));
     f << j.str() << '\n';
-    if (!f) throw std::runtime_error("could not write mesh_report.json");
+    if (!f.flush()) throw std::runtime_error("could not write mesh_report.json");
   }
 
   grid::PictureView view;

@@ -64,6 +64,7 @@ void write_steps_csv(const std::filesystem::path& path, const std::vector<RunSum
   }
   std::ofstream out(path, std::ios::binary);
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
+  out.flush();  // a write that fails may only show when the buffer goes to disk
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
@@ -247,7 +248,7 @@ int run_propcal(const PropcalOptions& options) {
   {
     std::ofstream f(out.file("propcal.json"));
     f << j.str() << '\n';
-    if (!f) throw std::runtime_error("could not write propcal.json");
+    if (!f.flush()) throw std::runtime_error("could not write propcal.json");
   }
   out.commit();
 

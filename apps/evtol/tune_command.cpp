@@ -143,7 +143,7 @@ int run_tune(const CommandOptions& options) {
   {
     std::ofstream f(out.file("tune.json"));
     f << j.str();
-    if (!f) throw std::runtime_error("could not write " + out.file("tune.json").string());
+    if (!f.flush()) throw std::runtime_error("could not write " + out.file("tune.json").string());
   }
 
   Figure fig;

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,6 +15,35 @@
 #include "mgfv/mesh_geometry.hpp"
 
 namespace mgfv {
+
+namespace {
+
+// Every edge of the boundary surface must join exactly two boundary faces. The boundary of
+// conforming cells is closed (each edge on it an even number of times), so another count means
+// cells that meet along an edge or at a node alone, pinching the surface: a gmsh export of two
+// volumes that touch, say, where the solver would see two walls through one edge.
+void check_manifold_boundary(const Mesh& mesh, const FaceGeometry& fg) {
+  std::unordered_map<std::uint64_t, std::pair<int, Index>> edges;  // (lo, hi) -> faces, the first face
+  edges.reserve(static_cast<std::size_t>(2 * mesh.num_boundary_faces()));
+  for (Index f = mesh.num_interior_faces(); f < mesh.num_faces(); ++f) {
+    const auto n = mesh.face_nodes(f);
+    for (std::size_t k = 0; k < n.size(); ++k) {
+      const auto a = static_cast<std::uint64_t>(n[k]), b = static_cast<std::uint64_t>(n[(k + 1) % n.size()]);
+      auto& e = edges[std::min(a, b) << 32 | std::max(a, b)];
+      if (e.first++ == 0) e.second = f;
+    }
+  }
+  for (const auto& [key, e] : edges) {
+    if (e.first == 2) continue;
+    const Eigen::Vector3d xc = fg.centroid(e.second);
+    throw MeshError(fmt::format(
+        "mesh check: the boundary edge of nodes {} and {} joins {} boundary faces, not 2 (a non-manifold boundary; "
+        "face {}, owner cell {}, centroid ({:.6g}, {:.6g}, {:.6g}))",
+        key >> 32, key & 0xffffffffu, e.first, e.second, mesh.owner(e.second), xc.x(), xc.y(), xc.z()));
+  }
+}
+
+}  // namespace
 
 MeshReport check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
   return check_mesh(mesh, mesh.nodes(), options);
@@ -89,6 +121,7 @@ MeshReport check_mesh(const Mesh& mesh, const NodeCoords& x, const MeshCheckOpti
         f, mesh.owner(f), fmt::join(mesh.face_nodes(f), " "), xc.x(), xc.y(), xc.z(),
         mesh.num_untagged_boundary_faces()));
   }
+  if (options.require_manifold_boundary) check_manifold_boundary(mesh, fg);
   logger().info("mesh check: {}", describe(report));
   return report;
 }

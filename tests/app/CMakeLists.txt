@@ -202,6 +202,32 @@ set_tests_properties("cli: fly --aero disk diverged run names the cell and the l
 set_tests_properties("cli: fly --aero disk diverged run keeps its summary" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED fly_diverged)
 
+# A full disk, as a file-size limit: the flight's history cannot be written whole. The run says
+# which file, exits 1 and leaves neither the output folder nor a partial one behind.
+add_test(NAME "cli: fly with a full disk names the file and leaves nothing"
+         COMMAND ${CMAKE_COMMAND} "-DCMD=sh|-c|ulimit -f 40 && exec $<TARGET_FILE:evtol_app> fly --out ${_work}/fly-full-disk"
+                 -DEXPECT_CODE=1 "-DEXPECT_REGEX=error: could not write .*history\\.csv" -DOUT_DIR=${_work}/fly-full-disk
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_expect.cmake)
+set_tests_properties("cli: fly with a full disk names the file and leaves nothing" PROPERTIES LABELS unit
+                     RESOURCE_LOCK display)
+
+# The blades flight made to diverge (the paper's Runge-Kutta inner loop far past its stable
+# pseudo-time Courant number of about 3: 8): it stops in its first flow step, names the cell, its
+# state, its domain and its place in metres, says that there is no checkpoint yet, exits 1 and
+# keeps its summary with status "diverged".
+set(_blades_diverged ${_work}/fly-blades-diverged)
+evtol_cli_test("fly --aero blades diverged run names the cell, its state and no checkpoint" CODE 1
+               REGEX "diverged: flow step 1 .*unphysical flow state in cell [0-9]+ at [^:]*: rho [-0-9.e]+, momentum [^,]+, [^,]+, [^)]+\\), energy [-0-9.e]+ \\(domain 'prop[1-8]', at \\([-0-9., ]+\\) m\\); last good checkpoint: none"
+               ARGS fly --aero blades --no-figures --set cfd.inner_scheme=runge-kutta --set cfd.inner_cfl=8
+                    --set cfd.inner_max_iterations=30 --set cfd.spinup_s=0.005 --set flight.end_time_s=0.02
+                    --set cfd.checkpoint_every=1 --out ${_blades_diverged})
+add_test(NAME "cli: fly --aero blades diverged run keeps its summary" COMMAND ${CMAKE_COMMAND}
+         -DFILE=${_blades_diverged}/summary.json -DPATTERN=status.:.\"diverged -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: fly --aero blades diverged run names the cell, its state and no checkpoint" PROPERTIES
+                     FIXTURES_SETUP fly_blades_diverged)
+set_tests_properties("cli: fly --aero blades diverged run keeps its summary" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED fly_blades_diverged)
+
 # evtol propcal on the tiny grid, shortened: two speeds 10 % either side of the hover speed, each
 # turned 1.5 revolutions in 15 deg steps (half a revolution of spin-up, the last half averaged).
 set(_propcal_short --set propcal.speed_ratios=[0.9,1.1] --set propcal.rotor_turn_deg=15 --set propcal.revolutions=1.5

@@ -207,3 +207,13 @@ TEST_CASE("a checkpoint that cannot be written whole keeps the one before and le
   CHECK_FALSE(std::filesystem::exists(file.string() + ".tmp"));
   CHECK(cfd::read_checkpoint(file).records.size() == sample().records.size());
 }
+
+TEST_CASE("a checkpoint with no cells reads back with no cells", "[cfd][checkpoint]") {
+  // Found by fuzz_checkpoint (fuzz/regressions/fuzz_checkpoint/empty_flow_state.bin): an empty
+  // state was copied from a null pointer.
+  const auto dir = test_dir("empty");
+  cfd::Checkpoint c = sample();
+  c.q.resize(5, 0);
+  cfd::write_checkpoint(dir / "empty.ckpt", c);
+  CHECK(cfd::read_checkpoint(dir / "empty.ckpt").q.cols() == 0);
+}

@@ -1,6 +1,7 @@
 // The mesh quality checks fire on broken meshes, and each message names the cell or face.
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -142,4 +143,40 @@ TEST_CASE("inconsistent input is refused with the face or cell named", "[mgfv][m
   m.set_cell_nodes(0, outside);
   CHECK_THAT(error_of([&] { m.build_faces(); }), Contains("cell 0 (hexa): node index 99 out of range"));
   CHECK_THAT(error_of([&] { m.add_cell(mgfv::CellType::prism, {0, 1, 2}); }), Contains("3 nodes given, 6 expected"));
+}
+
+TEST_CASE("two cells that meet along an edge alone: a non-manifold boundary, named", "[mgfv][mesh][quality]") {
+  // Two unit cubes, the second shifted by (1, 1, 0): they share the edge x = y = 1 and nothing
+  // else, so that edge joins four boundary faces.
+  mgfv::Mesh m;
+  for (const double s : {0.0, 1.0}) {
+    for (const double z : {0.0, 1.0}) {
+      m.add_node(s, s, z);
+      m.add_node(s + 1, s, z);
+      m.add_node(s + 1, s + 1, z);
+      m.add_node(s, s + 1, z);
+    }
+  }
+  // The shared edge's nodes: (1, 1, 0) and (1, 1, 1) are node 2 and 6 of the first cube and
+  // node 0 and 4 of the second; the second cube uses the first's.
+  m.add_cell(mgfv::CellType::hexa, {0, 1, 2, 3, 4, 5, 6, 7});
+  m.add_cell(mgfv::CellType::hexa, {2, 9, 10, 11, 6, 13, 14, 15});
+  const Index wall = m.add_tag("wall");
+  m.build_faces();
+  for (Index f = m.num_interior_faces(); f < m.num_faces(); ++f) m.tag_boundary_face(m.face_nodes(f), wall);
+  m.build_faces();
+  REQUIRE(m.num_interior_faces() == 0);
+  const std::string msg = error_of([&] { (void)mgfv::check_mesh(m); });
+  CHECK_THAT(msg, Contains("the boundary edge of nodes 2 and 6 joins 4 boundary faces, not 2"));
+  CHECK_THAT(msg, Contains("non-manifold"));
+  mgfv::MeshCheckOptions lenient;
+  lenient.require_manifold_boundary = false;
+  CHECK(error_of([&] { (void)mgfv::check_mesh(m, lenient); }).empty());
+}
+
+TEST_CASE("a NaN coordinate is refused with its cell", "[mgfv][mesh][quality]") {
+  auto m = mgfv::box_hexahedra(2, 2, 2);
+  m.nodes().x[0] = std::numeric_limits<double>::quiet_NaN();
+  const std::string msg = error_of([&] { (void)mgfv::check_mesh(m); });
+  CHECK_THAT(msg, Contains("cell 0 "));
 }

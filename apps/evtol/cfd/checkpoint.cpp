@@ -171,7 +171,7 @@ void read_section(const SectionId& id, Reader& rd, Checkpoint& c) {
     if (vars != 5) throw std::out_of_range(fmt::format("{} holds {} variables per cell, not 5", rd.what, vars));
     if (cells > (rd.end - rd.at) / (5 * sizeof(double))) throw std::out_of_range(fmt::format("{} ends early", rd.what));
     c.q.resize(5, static_cast<Eigen::Index>(cells));
-    std::memcpy(c.q.data(), rd.bytes.data() + rd.at, sizeof(double) * 5 * cells);
+    if (cells > 0) std::memcpy(c.q.data(), rd.bytes.data() + rd.at, sizeof(double) * 5 * cells);
     rd.at += sizeof(double) * 5 * cells;
   }
   if (rd.at != rd.end) throw std::out_of_range(fmt::format("{} holds bytes beyond what it says", rd.what));

@@ -3,7 +3,9 @@
 // face and the offending value. Checked, in this order:
 //   per cell, in cell order: its faces close (|sum of its outward area vectors| within
 //     round-off of the sum of its face areas) and its volume is positive;
-//   every boundary face has a tag (unless options.require_boundary_tags is false).
+//   every boundary face has a tag (unless options.require_boundary_tags is false);
+//   every edge of the boundary joins exactly two boundary faces (a manifold boundary, unless
+//     options.require_manifold_boundary is false).
 // A face shared by more than two cells is refused earlier, by Mesh::build_faces.
 //
 // Closure tolerance: |sum S| <= closure_tolerance * sum |S| * max(1, X / h), with X the largest
@@ -19,6 +21,7 @@ namespace mgfv {
 struct MeshCheckOptions {
   double closure_tolerance = 1e-12;
   bool require_boundary_tags = true;
+  bool require_manifold_boundary = true;
 };
 
 /// What a passing check saw.
