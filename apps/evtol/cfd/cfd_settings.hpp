@@ -29,9 +29,8 @@ struct CfdSettings {
   // Physical time step. disk: the convective Courant number 2 v_h dt / h of the hover wake
   // (v_h from momentum theory for one rotor carrying an eighth of the weight, h the cube root
   // of the disk cells' mean volume), rounded down to whole control intervals, or, below one
-  // interval, the interval split into whole flow steps. 0.5 is 2 ms on the tiny grid: with the
-  // flux level and inner loop below, the flight and the wall loads stay within 2 % of a run at
-  // 0.5 ms (README, "Where it stands").
+  // interval, the interval split into whole flow steps. 0.5 is 2 ms on the tiny grid, where the
+  // flight and its wall loads stay within 2 % of a run at 0.5 ms (docs/results.md).
   // blades: the largest turn of a rotor per step at the top speed limit, the control interval
   // split into whole flow steps.
   double courant = 0.5;
@@ -46,29 +45,22 @@ struct CfdSettings {
   int sub_iterations = 1;
   double relaxation = 0.5;
   // The inner loop: implicit LU-SGS at a pseudo Courant number of 1000 (nearly a Newton step;
-  // 10 or less lets the error of the last step linger) until the step's residual has dropped
+  // at 10 or less the error of the last step lingers) until the step's residual has dropped
   // tenfold or is below 1e-4 (RMS, solver units: a momentum error of about 0.03 m/s times the
-  // density per step), 45 iterations at most. While the wake forms the drop ends a step (about
-  // 32 iterations on the tiny grid; a fivefold drop lets the wall loads lag by up to 50 N); once
-  // the flow changes slowly, a step starts near 2e-4 and the floor ends it (about 17). The
-  // paper's Runge-Kutta march needs steps four times shorter for the same drop. Every step
-  // iterates at least once: early in the spin-up the disks' growing thrust leaves a step's
-  // first residual below the floor, and a step that stopped there would drop its thrust.
-  // After 30 iterations the limiters are held for the rest of the step: in a few small cells
-  // between the coaxial rotors at the arms they switch from one iteration to the next, and
-  // there a step's residual cycled at about a third of its first value until the cap (held, it
-  // falls another tenfold within 10 iterations). Steps that converge by 30 are not touched.
-  // The held values are the smallest of the last six iterations' (25 to 30): those of the 30th
-  // alone are whichever state the switching stopped at, held steps then end apart from one
-  // another by as much, and in the main job's climb from 2.48 s each next step started 3.6
-  // times higher and ran past 30 again (132 of 160 steps; held at the minimum, 33 of 165).
+  // density per step), 45 iterations at most. Every step iterates at least once: early in the
+  // spin-up the disks' growing thrust leaves a step's first residual below the floor, and a
+  // step that stopped there would drop its thrust. After 30 iterations the limiters are held for
+  // the rest of the step, at their smallest over the last six iterations: in a few small cells
+  // between the coaxial rotors the limiter switches from one iteration to the next, a step's
+  // residual then cycles instead of converging, and holding the last iteration's values alone
+  // makes each step converge to another draw of the switching. The measurements behind each
+  // choice: docs/results.md, "The flow step and the inner loop".
   mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 45, .relative_drop = 0.1, .absolute_floor = 1e-4,
                                .scheme = mgfv::InnerScheme::lu_sgs, .min_iterations = 1, .freeze_limiter_after = 30,
                                .freeze_limiter_span = 6};
   // The flow operator, with the fluxes at θ = 0.6 between q^n and q^{n+1}: at 2 ms the acoustic
   // Courant number on the arms' cells is about 20, where the paper's half level (θ = 0.5) leaves
-  // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors
-  // (0.55 still does, slowly); at 0.5 ms θ = 0.6 changes the wall loads by under 1 %.
+  // the acoustic modes undamped and the flow diverges at the arms between the coaxial rotors.
   mgfv::OperatorSettings flow = [] {
     mgfv::OperatorSettings s;
     s.flux_level = 0.6;

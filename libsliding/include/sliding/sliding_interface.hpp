@@ -42,11 +42,10 @@ struct InterfaceSettings {
   // small part of the area) get no sub-face of their own: the closure puts their share on the
   // pairs next to them, so both sides still close exactly, and every residual has fewer faces.
   // Pairs are kept wherever dropping them would leave a face without a sub-face or split the
-  // overlap graph. 0 (the default here): every pair is a sub-face. On the coarse aircraft grid
-  // 0.01, 0.03, 0.1 leave 71, 62, 49 % of the sub-faces (bench_aircraft_interfaces' fourth
-  // argument). Uniform flow, the closed box's conservation and Sod's problem across a turning
-  // cylinder are tested with 0.03 as with 0 (sliding_validation); the coupled flight uses 0.03
-  // (evtol::cfd::CfdSettings).
+  // overlap graph. 0 (the default here): every pair is a sub-face. Uniform flow, the closed
+  // box's conservation and Sod's problem across a turning cylinder are tested with 0.03 as with
+  // 0 (sliding_validation); the coupled flight uses 0.03 (evtol::cfd::CfdSettings). How many
+  // sub-faces each fraction leaves on the aircraft grid: docs/results.md.
   double sliver_fraction = 0.0;
 };
 
