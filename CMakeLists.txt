@@ -14,6 +14,7 @@ endif()
 option(EVTOL_BUILD_APPS "Build the evtol command line" ON)
 option(EVTOL_BUILD_TESTS "Build the tests" ON)
 option(EVTOL_BUILD_BENCH "Build the benchmarks" ON)
+option(EVTOL_BUILD_EXAMPLES "Build the example programs of examples/programs" ON)
 option(EVTOL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(EVTOL_FUZZ "Build the libFuzzer targets of fuzz/ (clang, with the fuzz preset)" OFF)
 
@@ -66,6 +67,10 @@ if(EVTOL_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2.13 REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(EVTOL_BUILD_EXAMPLES)
+  add_subdirectory(examples/programs)
 endif()
 
 if(EVTOL_FUZZ)

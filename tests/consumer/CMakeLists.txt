@@ -8,6 +8,7 @@ add_test(NAME "consumer: find_package(evtol) from an installed tree"
          COMMAND ${CMAKE_COMMAND}
            -DBUILD_DIR=${PROJECT_BINARY_DIR}
            -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
+           -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples/programs
            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
            -DGENERATOR=${CMAKE_GENERATOR}
            -DCXX=${CMAKE_CXX_COMPILER}
