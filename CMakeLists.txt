@@ -81,4 +81,21 @@ if(EVTOL_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.tx
   add_subdirectory(bench)
 endif()
 
+# The API reference from the libraries' headers (`cmake --build build/release --target docs`, into
+# build/release/docs/html), when Debian's doxygen is installed.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME "evtol-fsi")
+  set(DOXYGEN_PROJECT_BRIEF "Virtual flight tests of multirotor eVTOL aircraft")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_EXTRACT_ALL YES)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED NO)
+  set(DOXYGEN_QUIET YES)
+  set(DOXYGEN_FULL_PATH_NAMES NO)
+  doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/librigid/include ${PROJECT_SOURCE_DIR}/libcontrol/include
+                   ${PROJECT_SOURCE_DIR}/libmgfv/include ${PROJECT_SOURCE_DIR}/libsliding/include
+                   COMMENT "the API reference of the four libraries (build/<preset>/docs/html)")
+endif()
+
 include(EvtolPackage)
