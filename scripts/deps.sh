@@ -56,9 +56,10 @@ evtol_asan_tests() {
     -E "$EVTOL_ASAN_SLOW"
 }
 
-# The fuzz targets' 30-second smoke runs (scripts/fuzz), when clang is there; libFuzzer and
-# clang's OpenMP come from Debian (installed as root when missing, else the pass is skipped).
-EVTOL_FUZZ_PACKAGES="libfuzzer-14-dev libomp-14-dev"
+# The fuzz targets' 30-second smoke runs (scripts/fuzz), when clang is there; libFuzzer, clang's
+# sanitizer runtimes and its OpenMP come from Debian (installed as root when missing; when they
+# cannot be installed the pass is skipped, saying so).
+EVTOL_FUZZ_PACKAGES="libfuzzer-14-dev libclang-rt-14-dev libomp-14-dev"
 evtol_fuzz_smoke() {
   if ! command -v clang++ > /dev/null 2>&1; then
     echo "evtol: no clang++, so no fuzz smoke runs (install clang for them)"
@@ -73,8 +74,14 @@ evtol_fuzz_smoke() {
       echo "evtol: no fuzz smoke runs: install$missing (as root) for them"
       return 0
     fi
+    export DEBIAN_FRONTEND=noninteractive
     # shellcheck disable=SC2086
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+    if ! apt-get install -y -q --no-install-recommends $missing; then
+      if ! { apt-get update -q && apt-get install -y -q --no-install-recommends $missing; }; then
+        echo "evtol: no fuzz smoke runs: could not install$missing"
+        return 0
+      fi
+    fi
   fi
   "$EVTOL_ROOT/scripts/fuzz" 30
 }
