@@ -222,18 +222,18 @@ double CaseFile::checked_number(const std::string& key, const toml::node& node, 
   return x;
 }
 
-const KeySpec* CaseFile::registered(const std::string& key, int kind) const {
+const KeySpec* CaseFile::registered(const std::string& key, KeyKind kind) const {
   if (registry_ == nullptr) return nullptr;
   const KeySpec* spec = registry_(key);
   if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}' is read but not registered", key));
-  if (static_cast<int>(spec->kind) != kind) {
+  if (spec->kind != kind) {
     throw std::logic_error(fmt::format("case key '{}' is registered as {} but read as {}", key, to_string(spec->kind),
-                                       to_string(static_cast<KeyKind>(kind))));
+                                       to_string(kind)));
   }
   return spec;
 }
 
-Bounds CaseFile::registered_bounds(const std::string& key, int kind) const {
+Bounds CaseFile::registered_bounds(const std::string& key, KeyKind kind) const {
   const KeySpec* spec = registered(key, kind);
   return spec != nullptr ? spec->bounds : Bounds{};
 }
@@ -255,7 +255,7 @@ std::optional<std::string> CaseFile::default_of(const std::string& key) const {
 }
 
 double CaseFile::number(const std::string& key) {
-  return number_in(key, registered_bounds(key, static_cast<int>(KeyKind::number)));
+  return number_in(key, registered_bounds(key, KeyKind::number));
 }
 
 double CaseFile::number(const std::string& key, const Bounds& bounds) {
@@ -273,7 +273,7 @@ double CaseFile::number_in(const std::string& key, const Bounds& bounds) {
 }
 
 double CaseFile::number_or(const std::string& key, double fallback) {
-  return number_or_in(key, fallback, registered_bounds(key, static_cast<int>(KeyKind::number)));
+  return number_or_in(key, fallback, registered_bounds(key, KeyKind::number));
 }
 
 double CaseFile::number_or(const std::string& key, double fallback, const Bounds& bounds) {
@@ -290,7 +290,7 @@ double CaseFile::number_or_in(const std::string& key, double fallback, const Bou
 }
 
 long CaseFile::integer_or(const std::string& key, long fallback) {
-  const KeySpec* spec = registered(key, static_cast<int>(KeyKind::integer));
+  const KeySpec* spec = registered(key, KeyKind::integer);
   if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}': integer_or needs a registry", key));
   read_.insert(key);
   const toml::node* node = find(key);
@@ -305,7 +305,7 @@ long CaseFile::integer_or(const std::string& key, long fallback) {
 }
 
 bool CaseFile::boolean_or(const std::string& key, bool fallback) {
-  (void)registered(key, static_cast<int>(KeyKind::boolean));
+  (void)registered(key, KeyKind::boolean);
   read_.insert(key);
   const toml::node* node = find(key);
   bool b = fallback;
@@ -318,7 +318,7 @@ bool CaseFile::boolean_or(const std::string& key, bool fallback) {
 }
 
 std::string CaseFile::choice_or(const std::string& key, const std::string& fallback) {
-  const KeySpec* spec = registered(key, static_cast<int>(KeyKind::choice));
+  const KeySpec* spec = registered(key, KeyKind::choice);
   if (spec == nullptr) throw std::logic_error(fmt::format("case key '{}': choice_or without choices needs a registry", key));
   return choice_in(key, fallback, spec->choices);
 }
@@ -347,7 +347,7 @@ std::string CaseFile::choice_in(const std::string& key, const std::string& fallb
 }
 
 std::string CaseFile::text(const std::string& key) {
-  (void)registered(key, static_cast<int>(KeyKind::text));
+  (void)registered(key, KeyKind::text);
   read_.insert(key);
   const toml::node* node = find(key);
   if (node == nullptr) throw missing(key, "a string");
@@ -380,7 +380,7 @@ std::vector<double> CaseFile::read_numbers(const std::string& key, std::size_t m
 }
 
 std::array<double, 3> CaseFile::vector3(const std::string& key) {
-  return vector3_in(key, registered_bounds(key, static_cast<int>(KeyKind::vector3)));
+  return vector3_in(key, registered_bounds(key, KeyKind::vector3));
 }
 
 std::array<double, 3> CaseFile::vector3(const std::string& key, const Bounds& bounds) {
@@ -395,7 +395,7 @@ std::array<double, 3> CaseFile::vector3_in(const std::string& key, const Bounds&
 }
 
 std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback) {
-  return numbers_in(key, fallback, registered_bounds(key, static_cast<int>(KeyKind::numbers)));
+  return numbers_in(key, fallback, registered_bounds(key, KeyKind::numbers));
 }
 
 std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback, const Bounds& bounds) {

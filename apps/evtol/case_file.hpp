@@ -43,6 +43,7 @@ struct Bounds {
 };
 
 struct KeySpec;
+enum class KeyKind;  // case_keys.hpp
 
 class CaseFile {
  public:
@@ -128,10 +129,10 @@ class CaseFile {
   [[nodiscard]] std::vector<double> read_numbers(const std::string& key, std::size_t min_size, std::size_t max_size,
                                                  const std::string& expected, const Bounds& bounds);
   [[nodiscard]] double checked_number(const std::string& key, const toml::node& node, const Bounds& bounds) const;
-  // The registry's bounds of a key read by a getter of `kind` (a KeyKind); `fallback` when no
-  // registry is bound. Throws std::logic_error as bind_registry says.
-  [[nodiscard]] const KeySpec* registered(const std::string& key, int kind) const;
-  [[nodiscard]] Bounds registered_bounds(const std::string& key, int kind) const;
+  // The registry's entry (or bounds) of a key read by a getter of `kind`; none (any number) when
+  // no registry is bound. Throws std::logic_error as bind_registry says.
+  [[nodiscard]] const KeySpec* registered(const std::string& key, KeyKind kind) const;
+  [[nodiscard]] Bounds registered_bounds(const std::string& key, KeyKind kind) const;
   void refuse_explicit(const std::string& key) const;
   void record(const std::string& key, std::string value, std::optional<std::string> fallback);
   double number_in(const std::string& key, const Bounds& bounds);

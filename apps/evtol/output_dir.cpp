@@ -48,8 +48,7 @@ OutputDir::OutputDir(fs::path final_path) : final_(fs::absolute(std::move(final_
     throw std::runtime_error(final_.string() + " exists and is not a folder");
   }
   fs::create_directories(final_.parent_path());
-  replaces_ = fs::exists(final_);
-  if (replaces_) spdlog::info("{} holds an earlier run's results: this run replaces them when it succeeds", final_.string());
+  if (fs::exists(final_)) spdlog::info("{} holds an earlier run's results: this run replaces them when it succeeds", final_.string());
   remove_abandoned_partials(final_);
   partial_ = sibling(final_, "partial");
   fs::remove_all(partial_);

@@ -21,14 +21,11 @@ class OutputDir {
   void commit();
 
   [[nodiscard]] const std::filesystem::path& final_path() const { return final_; }
-  /// Whether the final folder held earlier results when this one was made.
-  [[nodiscard]] bool replaces_previous() const { return replaces_; }
 
  private:
   std::filesystem::path final_;
   std::filesystem::path partial_;
   bool committed_ = false;
-  bool replaces_ = false;
 };
 
 }  // namespace evtol::app

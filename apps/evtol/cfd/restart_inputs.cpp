@@ -1,5 +1,7 @@
 #include "cfd/restart_inputs.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -41,13 +43,18 @@ void check_restart_inputs(const std::filesystem::path& file, const RunInputs& ch
     said.push_back(fmt::format("{} (checkpoint {}, this run {})", d.name, d.checkpoint.value_or("not set"),
                                d.run.value_or("not set")));
   }
-  std::vector<std::string> allowed;
+  // The keys a restart may change by name, and the tables that the flight does not read, whole.
+  std::vector<std::string> allowed, tables;
   for (const app::KeySpec& k : app::flight_case_keys()) {
     if (k.restart == app::OnRestart::may_change) allowed.push_back(k.name);
+    const std::string table = fmt::format("[{}]", k.name.substr(0, k.name.find('.')));
+    if (k.restart == app::OnRestart::not_flown && std::find(tables.begin(), tables.end(), table) == tables.end()) {
+      tables.push_back(table);
+    }
   }
   throw app::CaseError(fmt::format("--restart {}: the checkpoint was written with other inputs: {}; a restart may change "
-                                   "only {} and the [propcal] keys",
-                                   file.string(), fmt::join(said, "; "), fmt::join(allowed, ", ")));
+                                   "only {} and the {} keys",
+                                   file.string(), fmt::join(said, "; "), fmt::join(allowed, ", "), fmt::join(tables, ", ")));
 }
 
 }  // namespace evtol::cfd
