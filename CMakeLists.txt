@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled because Debian's VTK 9.1 configuration (and FindMPI) needs it.
-project(evtol VERSION 0.1.0 DESCRIPTION "Virtual flight tests of multirotor eVTOL aircraft"
+project(evtol VERSION 0.2.0 DESCRIPTION "Virtual flight tests of multirotor eVTOL aircraft"
         LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -31,16 +31,38 @@ find_package(spdlog 1.10 REQUIRED)
 find_package(SuiteSparse REQUIRED COMPONENTS config amd cholmod)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
-foreach(lib librigid libcontrol libmgfv libsliding)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
-    add_subdirectory(${lib})
-  endif()
+# The aircraft libraries' dependencies: VTK for libio (required by the app), gmsh for the grids'
+# mesher and the .msh reader (optional for the libraries, required by the app).
+if(EVTOL_BUILD_APPS)
+  find_package(Gmsh REQUIRED)
+  # Debian's VTK 9.1 configuration expects MPI to have been found already.
+  find_package(MPI REQUIRED COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
+    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle
+    IOXML IOLegacy FiltersCore)
+else()
+  find_package(Gmsh QUIET)
+  find_package(MPI QUIET COMPONENTS C)
+  find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel IOXML FiltersCore)
+endif()
+
+# The four kernels, then what composes them into an aircraft (docs/design.md, "Libraries").
+foreach(lib librigid libcontrol libmgfv libsliding libflight)
+  add_subdirectory(${lib})
 endforeach()
+if(VTK_FOUND)
+  add_subdirectory(libio)
+endif()
+add_subdirectory(libgrid)
+if(TARGET evtol_io AND Gmsh_FOUND)
+  add_subdirectory(libfsi)
+endif()
 
 # Umbrella target: everything a downstream code needs.
 add_library(evtol INTERFACE)
 add_library(evtol::evtol ALIAS evtol)
-foreach(lib rigid control mgfv sliding)
+foreach(lib rigid control mgfv sliding flight io grid fsi)
   if(TARGET evtol_${lib})
     target_link_libraries(evtol INTERFACE evtol_${lib})
   endif()
@@ -48,18 +70,11 @@ endforeach()
 set_target_properties(evtol PROPERTIES EXPORT_NAME evtol)
 
 if(EVTOL_BUILD_APPS)
-  # The app layer: case files, flags, grids, pictures.
+  # The app layer: case files, flags, outputs, figures.
   find_package(tomlplusplus 3.3 REQUIRED)
   find_package(CLI11 2.1 REQUIRED)
-  find_package(Gmsh REQUIRED)
   # The figures are drawn through an X connection; the app checks that one opens (display_check.hpp).
   find_package(X11 REQUIRED)
-  # Debian's VTK 9.1 configuration expects MPI to have been found already.
-  find_package(MPI REQUIRED COMPONENTS C)
-  find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
-    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle
-    IOXML IOLegacy FiltersCore)
   add_subdirectory(apps/evtol)
 endif()
 
@@ -95,7 +110,9 @@ if(DOXYGEN_FOUND)
   set(DOXYGEN_FULL_PATH_NAMES NO)
   doxygen_add_docs(docs ${PROJECT_SOURCE_DIR}/librigid/include ${PROJECT_SOURCE_DIR}/libcontrol/include
                    ${PROJECT_SOURCE_DIR}/libmgfv/include ${PROJECT_SOURCE_DIR}/libsliding/include
-                   COMMENT "the API reference of the four libraries (build/<preset>/docs/html)")
+                   ${PROJECT_SOURCE_DIR}/libflight/include ${PROJECT_SOURCE_DIR}/libio/include
+                   ${PROJECT_SOURCE_DIR}/libgrid/include ${PROJECT_SOURCE_DIR}/libfsi/include
+                   COMMENT "the API reference of the libraries (build/<preset>/docs/html)")
 endif()
 
 include(EvtolPackage)

@@ -20,9 +20,9 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "cfd/aircraft_tree.hpp"
-#include "cfd/cfd_settings.hpp"
-#include "cfd/domain_motion.hpp"
+#include "fsi/aircraft_tree.hpp"
+#include "fsi/cfd_settings.hpp"
+#include "fsi/domain_motion.hpp"
 #include "flight/aircraft_geometry.hpp"
 #include "mgfv/dual_time.hpp"
 #include "sliding/tree_flow.hpp"
@@ -33,33 +33,33 @@ int main(int argc, char** argv) {
     return 2;
   }
   namespace grid = evtol::grid;
-  const evtol::cfd::CfdSettings flight;  // the flight's operator and inner loop
+  const evtol::fsi::CfdSettings flight;  // the flight's operator and inner loop
   const int steps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 2;
-  mgfv::DualTimeSettings inner = flight.inner;
+  evtol::mgfv::DualTimeSettings inner = flight.inner;
   inner.max_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : flight.inner.max_iterations;
   inner.relative_drop = 0.0;  // every step to the cap: the same work in every run
   inner.absolute_floor = 0.0;
-  sliding::InterfaceSettings interface_settings = flight.interfaces;
+  evtol::sliding::InterfaceSettings interface_settings = flight.interfaces;
   if (argc > 4) interface_settings.sliver_fraction = std::atof(argv[4]);
   const evtol::flight::AircraftGeometry geometry;
   const grid::GridLayout layout = grid::make_grid_layout(
       geometry, evtol::flight::mass_model(geometry, 400.0).centre_of_mass_m.y(), 2.8, grid::GridParams{});
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive still = mgfv::still_air(gas);
-  sliding::TreeConditions bcs(grid::kDomainCount);
-  bcs[grid::kOuter]["ground"] = {mgfv::BoundaryKind::ground, still};
-  bcs[grid::kOuter]["far_field"] = {mgfv::BoundaryKind::far_field, still};
-  sliding::DomainTree tree = evtol::cfd::aircraft_tree(argv[1], layout);
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive still = evtol::mgfv::still_air(gas);
+  evtol::sliding::TreeConditions bcs(grid::kDomainCount);
+  bcs[grid::kOuter]["ground"] = {evtol::mgfv::BoundaryKind::ground, still};
+  bcs[grid::kOuter]["far_field"] = {evtol::mgfv::BoundaryKind::far_field, still};
+  evtol::sliding::DomainTree tree = evtol::fsi::aircraft_tree(argv[1], layout);
   for (int k = grid::kBody; k < grid::kDomainCount; ++k) {
     for (const std::string& tag : tree.domain(k).mesh.tag_names()) {
-      if (!tag.starts_with("interface")) bcs[static_cast<std::size_t>(k)][tag] = {mgfv::BoundaryKind::slip_wall, still};
+      if (!tag.starts_with("interface")) bcs[static_cast<std::size_t>(k)][tag] = {evtol::mgfv::BoundaryKind::slip_wall, still};
     }
   }
-  sliding::TreeFlow flow(std::move(tree), bcs, flight.flow, interface_settings);
+  evtol::sliding::TreeFlow flow(std::move(tree), bcs, flight.flow, interface_settings);
   const std::int32_t cells = flow.grid().topology.cells;
-  mgfv::States q(5, cells);
+  evtol::mgfv::States q(5, cells);
   q.colwise() = gas.conserved(still);
-  evtol::cfd::AircraftPose pose = evtol::cfd::start_pose(layout);
+  evtol::fsi::AircraftPose pose = evtol::fsi::start_pose(layout);
   // The step of 10 degrees at the hover speed (190 rad/s; tip Mach 0.39), in solver time (L/U).
   const double dt = (std::numbers::pi / 18.0) / 190.0 * 340.0 / layout.length_scale_m;
   double motion = 0.0, geometry_s = 0.0, interfaces = 0.0, solve = 0.0;
@@ -67,22 +67,22 @@ int main(int argc, char** argv) {
   std::int32_t own = 0, coupling = 0;
   flow.op().reset_residual_times();  // only the inner loops call residual() from here on
   for (int s = 0; s < steps; ++s) {
-    const auto before = evtol::cfd::domain_motions(layout, pose);
+    const auto before = evtol::fsi::domain_motions(layout, pose);
     pose.centre_of_mass_m.y() += 0.01;
     for (int k = 0; k < 8; ++k) pose.rotor_angle_rad[static_cast<std::size_t>(k)] += (k % 2 ? -1.0 : 1.0) * std::numbers::pi / 18.0;
-    const auto after = evtol::cfd::domain_motions(layout, pose);
+    const auto after = evtol::fsi::domain_motions(layout, pose);
     flow.begin_step(before, after, dt, q);
     motion += flow.last_times().grid_motion;
     geometry_s += flow.last_times().geometry;
     interfaces += flow.last_times().interfaces;
     const auto t0 = std::chrono::steady_clock::now();
-    (void)mgfv::solve_step(flow.op(), q, inner);
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
     solve += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     own = flow.op().own_faces();
     coupling = flow.op().topology().faces() - own;
     share += static_cast<double>(coupling) / (own + coupling) / steps;
   }
-  const mgfv::EulerOperator::ResidualTimes& parts = flow.op().residual_times();
+  const evtol::mgfv::EulerOperator::ResidualTimes& parts = flow.op().residual_times();
   const double step = (motion + geometry_s + interfaces + solve) / steps;
   const double updates = solve - parts.total();  // LU-SGS and the residual norms
   const double face_loops = parts.gradients + parts.limiters + parts.gather + updates;

@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "case_file.hpp"
-#include "cfd/aircraft_tree.hpp"
-#include "cfd/checkpoint.hpp"
-#include "cfd/coupled_flight.hpp"
-#include "cfd/flight_flow_series.hpp"
+#include "fsi/aircraft_tree.hpp"
+#include "fsi/checkpoint.hpp"
+#include "fsi/coupled_flight.hpp"
+#include "flight_flow_series.hpp"
 #include "flight_case_reader.hpp"
 #include "grid/grid_presets.hpp"
 #include "output_dir.hpp"
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   namespace grid = evtol::grid;
-  namespace cfd = evtol::cfd;
+  namespace fsi = evtol::fsi;
   const auto mode = grid::parse_aero_mode(argv[2]);
   if (!mode) {
     std::fprintf(stderr, "mode '%s': expected disk or blades\n", argv[2]);
@@ -58,14 +58,14 @@ int main(int argc, char** argv) {
   const evtol::flight::AircraftMassModel mass = evtol::flight::mass_model(m.flight.geometry, m.flight.mass_kg);
   const grid::GridLayout layout =
       grid::make_grid_layout(m.flight.geometry, mass.centre_of_mass_m.y(), m.flight.start_clearance_m, m.grid);
-  cfd::CfdSettings settings = m.cfd.settings;
-  cfd::CoupledFlight probe(m.flight, prepared, layout, cfd::aircraft_tree(argv[1], layout), *mode, settings);
+  fsi::CfdSettings settings = m.cfd.settings;
+  fsi::CoupledFlight probe(m.flight, prepared, layout, fsi::aircraft_tree(argv[1], layout), *mode, settings);
   settings.spinup_s = 2.0 * probe.flow_dt_s();
-  cfd::CoupledFlight f(m.flight, prepared, layout, cfd::aircraft_tree(argv[1], layout), *mode, settings);
+  fsi::CoupledFlight f(m.flight, prepared, layout, fsi::aircraft_tree(argv[1], layout), *mode, settings);
   while (!f.released()) (void)f.step();
 
-  cfd::CoupledFlight::StepTimes sum;
-  const mgfv::EulerOperator::ResidualTimes before = f.flow().op().residual_times();
+  fsi::CoupledFlight::StepTimes sum;
+  const evtol::mgfv::EulerOperator::ResidualTimes before = f.flow().op().residual_times();
   double wall = 0.0;
   long iterations = 0;
   for (int n = 0; n < steps; ++n) {
@@ -81,18 +81,18 @@ int main(int argc, char** argv) {
     sum.inner += t.inner;
     sum.loads += t.loads;
   }
-  const mgfv::EulerOperator::ResidualTimes parts = f.flow().op().residual_times() - before;
+  const evtol::mgfv::EulerOperator::ResidualTimes parts = f.flow().op().residual_times() - before;
 
   const std::filesystem::path temp = std::filesystem::temp_directory_path();
   const std::filesystem::path ckpt = temp / "bench_cfd_flight.ckpt";
   auto t0 = std::chrono::steady_clock::now();
-  cfd::write_checkpoint(ckpt, cfd::Checkpoint{{}, f.records(), f.flow_state()});
+  fsi::write_checkpoint(ckpt, fsi::Checkpoint{{}, f.records(), f.flow_state()});
   const double checkpoint = since(t0);
   std::filesystem::remove(ckpt);
   double flow_file = 0.0;
   {
     const evtol::app::OutputDir out(temp / "bench_cfd_flight_out");  // never committed: removed
-    cfd::FlightFlowSeries series(f);
+    evtol::app::FlightFlowSeries series(f);
     t0 = std::chrono::steady_clock::now();
     series.write(out, f);
     flow_file = since(t0);

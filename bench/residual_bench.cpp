@@ -28,30 +28,30 @@ int main(int argc, char** argv) {
   const int n = argc > 1 ? std::max(2, std::atoi(argv[1])) : 55;
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   double t0 = now();
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(n, n, n);
-  mgfv::jitter(mesh, 0.2, 1);
-  const mgfv::CellRenumbering renumbering = mgfv::renumber_cells(mesh);
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(n, n, n);
+  evtol::mgfv::jitter(mesh, 0.2, 1);
+  const evtol::mgfv::CellRenumbering renumbering = evtol::mgfv::renumber_cells(mesh);
   const double t_mesh = now() - t0;
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, -0.05), 1.0 / gas.gamma};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf});
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, -0.05), 1.0 / gas.gamma};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, inf});
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
   const auto cells = static_cast<double>(mesh.num_cells());
-  mgfv::States q(5, mesh.num_cells());
+  evtol::mgfv::States q(5, mesh.num_cells());
   op.begin_step(x, x, 0.01, q.setZero());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {  // a smooth non-uniform state: limiters at work
     const Eigen::Vector3d p = op.geometry().cell_centre.col(c);
     q.col(c) = gas.conserved({1.0 + 0.1 * std::sin(6.0 * p.x()), inf.u, inf.p * (1.0 + 0.1 * std::cos(5.0 * p.y()))});
   }
   op.begin_step(x, x, 0.01, q);
-  mgfv::States r;
+  evtol::mgfv::States r;
   std::vector<double> dtau;
   std::printf("mesh: %d x %d x %d box of tetrahedra, %.0f cells, %d faces; generation, jitter, renumbering %.1f s "
               "(bandwidth %d -> %d)\n",
               n, n, n, cells, mesh.num_faces(), t_mesh, renumbering.bandwidth_before, renumbering.bandwidth_after);
-  mgfv::LuSgs lu_sgs(16);
-  mgfv::States dq;
+  evtol::mgfv::LuSgs lu_sgs(16);
+  evtol::mgfv::States dq;
   for (const int threads : {1, 2}) {
     omp_set_num_threads(threads);
     op.residual(q, r);  // warm up
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     std::printf("%d thread(s): residual %.3f us/cell (%.3f s); inner iteration %.3f us/cell (Runge-Kutta), "
                 "%.3f us/cell (LU-SGS)\n",
                 threads, 1e6 * best / cells, best, 1e6 * best_inner / cells, 1e6 * best_lu / cells);
-    const mgfv::EulerOperator::ResidualTimes& parts = op.residual_times();
+    const evtol::mgfv::EulerOperator::ResidualTimes& parts = op.residual_times();
     const auto pct = [&](double x) { return 100.0 * x / parts.total(); };
     std::printf("  the residual's parts (all %ld residuals): primitives %.1f %%, gradients %.1f %%, limiters %.1f %%, "
                 "fluxes %.1f %%, gathering %.1f %%\n",

@@ -29,25 +29,25 @@ int main(int argc, char** argv) {
   const int n = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const int steps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const int inner_iterations = argc > 3 ? std::max(1, std::atoi(argv[3])) : 20;
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive far{1.0, 0.3 * Eigen::Vector3d(1.0, 0.5, -0.7).normalized(), 1.0 / gas.gamma};
-  sliding::TreeConditions bcs(3);
-  bcs[0]["wall"] = {mgfv::BoundaryKind::far_field, far};
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive far{1.0, 0.3 * Eigen::Vector3d(1.0, 0.5, -0.7).normalized(), 1.0 / gas.gamma};
+  evtol::sliding::TreeConditions bcs(3);
+  bcs[0]["wall"] = {evtol::mgfv::BoundaryKind::far_field, far};
   double t0 = now();
-  sliding::TreeFlow flow(nested::three_levels(n), bcs, {});
+  evtol::sliding::TreeFlow flow(nested::three_levels(n), bcs, {});
   const double t_setup = now() - t0;
   const double dt = 0.05 / n, sphere_rate = 0.4, cylinder_rate = 2.0 * std::numbers::pi / 180.0 / dt;
   const Eigen::Vector3d grid_velocity(0.05, 0.02, -0.03);
   const auto at = [&](int step) { return nested::motions(step * dt, grid_velocity, sphere_rate, cylinder_rate); };
   const std::int32_t cells = flow.grid().topology.cells;
-  flow.begin_step(at(0), at(0), dt, mgfv::States::Ones(5, cells));
-  mgfv::States q(5, cells);
+  flow.begin_step(at(0), at(0), dt, evtol::mgfv::States::Ones(5, cells));
+  evtol::mgfv::States q(5, cells);
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d x = flow.op().geometry().cell_centre.col(c);
     const double bump = std::exp(-(x - Eigen::Vector3d(0.35, 0.2, -0.1)).squaredNorm() / 0.05);
     q.col(c) = gas.conserved({far.rho * (1.0 + 0.2 * bump), far.u, far.p * (1.0 + 0.3 * bump)});
   }
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = inner_iterations;  // a fixed count, so that steps compare
   inner.relative_drop = 0.0;
   inner.absolute_floor = 0.0;
@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
     geometry += flow.last_times().geometry;
     interfaces += flow.last_times().interfaces;
     t0 = now();
-    (void)mgfv::solve_step(flow.op(), q, inner);
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
     solve += now() - t0;
-    mgfv::States r;
+    evtol::mgfv::States r;
     t0 = now();
     flow.op().residual(q, r);
     residual += now() - t0;

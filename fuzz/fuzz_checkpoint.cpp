@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cfd/checkpoint.hpp"
+#include "fsi/checkpoint.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -15,13 +15,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool seal = (data[0] & 1u) != 0;
   std::vector<char> bytes(begin + (seal ? 1 : 0), begin + size);
   if (seal) {
-    const std::uint64_t sum = evtol::cfd::fnv1a(std::string_view(bytes.data(), bytes.size()));
+    const std::uint64_t sum = evtol::fsi::fnv1a(std::string_view(bytes.data(), bytes.size()));
     const auto* p = reinterpret_cast<const char*>(&sum);
     bytes.insert(bytes.end(), p, p + sizeof sum);
   }
   try {
-    (void)evtol::cfd::parse_checkpoint(bytes, "fuzz.ckpt");
-  } catch (const evtol::cfd::CheckpointError&) {
+    (void)evtol::fsi::parse_checkpoint(bytes, "fuzz.ckpt");
+  } catch (const evtol::fsi::CheckpointError&) {
   }
   return 0;
 }

@@ -39,7 +39,7 @@ class Bytes {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Bytes in(data, size);
-  mgfv::Mesh mesh;
+  evtol::mgfv::Mesh mesh;
   try {
     const int nodes = in.byte() % 65;
     for (int i = 0; i < nodes; ++i) {
@@ -48,23 +48,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const int cells = in.byte() % 49;
     for (int c = 0; c < cells; ++c) {
-      const auto type = static_cast<mgfv::CellType>(in.byte() % mgfv::num_cell_types);
-      std::vector<mgfv::Index> ids(mgfv::cell_shape(type).num_nodes);
-      for (mgfv::Index& id : ids) id = in.byte();
+      const auto type = static_cast<evtol::mgfv::CellType>(in.byte() % evtol::mgfv::num_cell_types);
+      std::vector<evtol::mgfv::Index> ids(evtol::mgfv::cell_shape(type).num_nodes);
+      for (evtol::mgfv::Index& id : ids) id = in.byte();
       (void)mesh.add_cell(type, ids);
     }
-    const std::array<mgfv::Index, 4> tags = {mesh.add_tag("wall"), mesh.add_tag("far_field"), mesh.add_tag("ground"),
+    const std::array<evtol::mgfv::Index, 4> tags = {mesh.add_tag("wall"), mesh.add_tag("far_field"), mesh.add_tag("ground"),
                                              mesh.add_tag("symmetry")};
     const int faces = in.byte() % 49;
     for (int f = 0; f < faces; ++f) {
-      std::vector<mgfv::Index> ids((in.byte() & 1u) ? 4 : 3);
-      for (mgfv::Index& id : ids) id = in.byte();
+      std::vector<evtol::mgfv::Index> ids((in.byte() & 1u) ? 4 : 3);
+      for (evtol::mgfv::Index& id : ids) id = in.byte();
       mesh.tag_boundary_face(ids, tags[in.byte() % 4]);
     }
     mesh.build_faces();
-    (void)mgfv::check_mesh(mesh);
-    (void)mgfv::solver_topology(mesh);
-  } catch (const mgfv::MeshError&) {
+    (void)evtol::mgfv::check_mesh(mesh);
+    (void)evtol::mgfv::solver_topology(mesh);
+  } catch (const evtol::mgfv::MeshError&) {
   }
   return 0;
 }

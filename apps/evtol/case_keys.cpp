@@ -44,7 +44,7 @@ KeySpec choice(std::string name, std::vector<std::string> choices, std::string w
 
 std::vector<std::string> inner_schemes() {
   std::vector<std::string> names;
-  for (const mgfv::InnerScheme s : all_inner_schemes) names.emplace_back(mgfv::to_string(s));
+  for (const evtol::mgfv::InnerScheme s : all_inner_schemes) names.emplace_back(evtol::mgfv::to_string(s));
   return names;
 }
 

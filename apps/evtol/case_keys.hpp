@@ -3,7 +3,7 @@
 // `propcal` read): each key's name, kind, unit, accepted values, what it means and whether a
 // restart from a checkpoint may change it. The readers take a key's bounds from here, so the
 // checks, the key reference (`evtol keys`, docs/case-keys.md) and the restart rule
-// (cfd/checkpoint.hpp) cannot drift apart. Defaults are not kept here: they are the settings
+// (fsi/checkpoint.hpp) cannot drift apart. Defaults are not kept here: they are the settings
 // structs' own (the libraries' defaults), and CaseFile records them as the readers pass them.
 #include <span>
 #include <string>

@@ -13,7 +13,7 @@ int whole(CaseFile& c, const std::string& key, int fallback) { return static_cas
 
 CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_kgpm3) {
   CfdRun r;
-  cfd::CfdSettings& s = r.settings;
+  fsi::CfdSettings& s = r.settings;
   s.units.length_m = length_scale_m;
   s.units.density_kgpm3 = air_density_kgpm3;
   s.units.speed_mps = c.number_or("cfd.speed_of_sound_mps", s.units.speed_mps);
@@ -29,14 +29,14 @@ CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_
   s.inner.min_iterations = whole(c, "cfd.inner_min_iterations", s.inner.min_iterations);
   s.inner.freeze_limiter_after = whole(c, "cfd.inner_freeze_limiter_after", s.inner.freeze_limiter_after);
   s.inner.freeze_limiter_span = whole(c, "cfd.inner_freeze_limiter_span", s.inner.freeze_limiter_span);
-  s.inner.scheme = parse_inner_scheme(c.choice_or("cfd.inner_scheme", mgfv::to_string(s.inner.scheme)));
+  s.inner.scheme = parse_inner_scheme(c.choice_or("cfd.inner_scheme", evtol::mgfv::to_string(s.inner.scheme)));
   s.flow.flux_level = c.number_or("cfd.flux_level", s.flow.flux_level);
   s.inner.sweep_blocks = whole(c, "cfd.inner_sweep_blocks", s.inner.sweep_blocks);
   s.inner.krylov_dimension = whole(c, "cfd.inner_krylov_dimension", s.inner.krylov_dimension);
   s.inner.krylov_tolerance =
       c.number_or("cfd.inner_krylov_tolerance", s.inner.krylov_tolerance);
   const std::string loading = c.choice_or("cfd.disk_loading", "linear");
-  s.loading = loading == "uniform" ? mgfv::DiskLoading::uniform : mgfv::DiskLoading::linear;
+  s.loading = loading == "uniform" ? evtol::mgfv::DiskLoading::uniform : evtol::mgfv::DiskLoading::linear;
   s.disk_thickness_m = c.number_or("cfd.disk_thickness_m", s.disk_thickness_m);
   s.swirl = c.boolean_or("cfd.swirl", s.swirl);
   s.interfaces.sliver_fraction =

@@ -3,12 +3,12 @@
 // into the coupled flight's settings and the run's own (output and checkpoints); every key has
 // a default and is checked for its type and range.
 #include "case_file.hpp"
-#include "cfd/cfd_settings.hpp"
+#include "fsi/cfd_settings.hpp"
 
 namespace evtol::app {
 
 struct CfdRun {
-  cfd::CfdSettings settings;
+  fsi::CfdSettings settings;
   int output_every = 0;      // flow steps between the saved flow fields (flow/); 0: the last only
   int checkpoint_every = 0;  // flow steps between checkpoints; 0: none
 };

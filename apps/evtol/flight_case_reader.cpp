@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "case_keys.hpp"
-#include "grid/grid_case_reader.hpp"
+#include "grid_case_reader.hpp"
 
 namespace evtol::app {
 namespace {
@@ -38,7 +38,7 @@ void read_geometry(CaseFile& c, flight::AircraftGeometry& g) {
   g.resolution = static_cast<int>(c.integer_or("aircraft.surface_resolution", g.resolution));
 }
 
-void read_tune(CaseFile& c, std::array<control::TuneRequest, 4>& tune) {
+void read_tune(CaseFile& c, std::array<evtol::control::TuneRequest, 4>& tune) {
   constexpr std::array<const char*, 4> names{"throttle", "aileron", "rudder", "elevator"};
   for (std::size_t i = 0; i < names.size(); ++i) {
     const std::string section = std::string("tune.") + names[i];
@@ -47,8 +47,8 @@ void read_tune(CaseFile& c, std::array<control::TuneRequest, 4>& tune) {
   }
 }
 
-control::PdGains read_gains(CaseFile& c, const std::string& key) {
-  return control::PdGains{c.number(key + ".kp"), c.number(key + ".kd")};
+evtol::control::PdGains read_gains(CaseFile& c, const std::string& key) {
+  return evtol::control::PdGains{c.number(key + ".kp"), c.number(key + ".kd")};
 }
 
 // Every flight key, read and range-checked; the checks that involve the whole case come after
@@ -74,7 +74,7 @@ flight::FlightCase read_flight_keys(CaseFile& c) {
   f.gains = gains == "tuned" ? flight::GainSource::tuned
             : gains == "paper_table5" ? flight::GainSource::paper_table5 : flight::GainSource::custom;
   if (f.gains == flight::GainSource::custom) {
-    f.custom_gains = control::ChannelGains{read_gains(c, "control.custom.throttle"), read_gains(c, "control.custom.aileron"),
+    f.custom_gains = evtol::control::ChannelGains{read_gains(c, "control.custom.throttle"), read_gains(c, "control.custom.aileron"),
                                            read_gains(c, "control.custom.rudder"), read_gains(c, "control.custom.elevator")};
   }
   read_tune(c, f.tune);

@@ -11,9 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "flow_tree_case.hpp"
-#include "gmsh_mesh_reader.hpp"
+#include "io/gmsh_mesh_reader.hpp"
 #include "inner_scheme_choice.hpp"
-#include "vtu_mesh_reader.hpp"
+#include "io/vtu_mesh_reader.hpp"
 #include "mgfv/mesh_generators.hpp"
 
 namespace evtol::app::flow {
@@ -50,8 +50,8 @@ std::string required_choice(CaseFile& c, const std::string& file, const std::str
   return c.choice_or(key, allowed.front(), allowed);
 }
 
-mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::Primitive& fallback) {
-  mgfv::Primitive w;
+evtol::mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const evtol::mgfv::Primitive& fallback) {
+  evtol::mgfv::Primitive w;
   w.rho = c.number_or(prefix + ".rho", fallback.rho, Bounds::positive());
   w.u = vector3_or(c, prefix + ".u", fallback.u);
   w.p = c.number_or(prefix + ".p", fallback.p, Bounds::positive());
@@ -59,26 +59,26 @@ mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::P
 }
 
 Boundary read_boundary(CaseFile& c, const std::string& file, const std::string& prefix, const std::string& tag,
-                       const mgfv::Primitive& far) {
+                       const evtol::mgfv::Primitive& far) {
   Boundary b;
   b.tag = tag;
   b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "ground", "far_field", "symmetry"});
   if (b.kind_name == "slip_wall") {
-    b.condition.kind = mgfv::BoundaryKind::slip_wall;
+    b.condition.kind = evtol::mgfv::BoundaryKind::slip_wall;
   } else if (b.kind_name == "ground") {
-    b.condition.kind = mgfv::BoundaryKind::ground;
+    b.condition.kind = evtol::mgfv::BoundaryKind::ground;
   } else if (b.kind_name == "symmetry") {
-    b.condition.kind = mgfv::BoundaryKind::symmetry;
+    b.condition.kind = evtol::mgfv::BoundaryKind::symmetry;
   } else {
-    b.condition.kind = mgfv::BoundaryKind::far_field;
+    b.condition.kind = evtol::mgfv::BoundaryKind::far_field;
     b.condition.far = read_state(c, prefix, far);
   }
   return b;
 }
 
-mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path) {
+evtol::mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path) {
   try {
-    return path.extension() == ".vtu" ? read_vtu_mesh(path) : read_gmsh_mesh(path);
+    return path.extension() == ".vtu" ? io::read_vtu_mesh(path) : io::read_gmsh_mesh(path);
   } catch (const std::exception& e) {
     throw c.error_at(key, e.what());
   }
@@ -101,8 +101,8 @@ MeshSpec read_single_mesh_file(CaseFile& c) {
   MeshSpec m;
   m.file = c.folder() / c.text("mesh.file");
   m.generator_name = "file";
-  m.loaded = std::make_shared<const mgfv::Mesh>(read_mesh_file(c, "mesh.file", *m.file));
-  const mgfv::NodeCoords& x = m.loaded->nodes();
+  m.loaded = std::make_shared<const evtol::mgfv::Mesh>(read_mesh_file(c, "mesh.file", *m.file));
+  const evtol::mgfv::NodeCoords& x = m.loaded->nodes();
   const auto [xmin, xmax] = std::minmax_element(x.x.begin(), x.x.end());
   const auto [ymin, ymax] = std::minmax_element(x.y.begin(), x.y.end());
   const auto [zmin, zmax] = std::minmax_element(x.z.begin(), x.z.end());
@@ -141,7 +141,7 @@ MeshSpec read_mesh(CaseFile& c, const std::string& file) {
 }
 
 void read_initial(CaseFile& c, FlowCase& f) {
-  f.initial = read_state(c, "initial", mgfv::still_air(f.op.gas));
+  f.initial = read_state(c, "initial", evtol::mgfv::still_air(f.op.gas));
   int i = 1;
   for (;; ++i) {
     const std::string prefix = fmt::format("initial.region.{}", i);
@@ -228,13 +228,13 @@ void read_solver(CaseFile& c, FlowCase& f) {
   f.op.second_order = order == 2;
   f.limiter_name = c.choice_or("solver.limiter", "van_leer_recast",
                                {"van_leer_recast", "venkatakrishnan", "barth_jespersen", "none"});
-  f.op.limiter = f.limiter_name == "van_leer_recast"   ? mgfv::Limiter::van_leer_recast
-                 : f.limiter_name == "venkatakrishnan" ? mgfv::Limiter::venkatakrishnan
-                 : f.limiter_name == "barth_jespersen" ? mgfv::Limiter::barth_jespersen
-                                                       : mgfv::Limiter::none;
+  f.op.limiter = f.limiter_name == "van_leer_recast"   ? evtol::mgfv::Limiter::van_leer_recast
+                 : f.limiter_name == "venkatakrishnan" ? evtol::mgfv::Limiter::venkatakrishnan
+                 : f.limiter_name == "barth_jespersen" ? evtol::mgfv::Limiter::barth_jespersen
+                                                       : evtol::mgfv::Limiter::none;
   f.op.gradient = c.choice_or("solver.gradient", "green_gauss", {"green_gauss", "least_squares"}) == "least_squares"
-                      ? mgfv::Gradient::least_squares
-                      : mgfv::Gradient::green_gauss;
+                      ? evtol::mgfv::Gradient::least_squares
+                      : evtol::mgfv::Gradient::green_gauss;
   f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix, Bounds::between(0.0, 1.0));
   f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k, Bounds::positive());
   f.op.flux_level = c.number_or("solver.flux_level", f.op.flux_level, Bounds::between(0.5, 1.0));
@@ -333,18 +333,18 @@ FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std
   return f;
 }
 
-mgfv::Mesh generate_mesh(const MeshSpec& s) {
+evtol::mgfv::Mesh generate_mesh(const MeshSpec& s) {
   const auto [nx, ny, nz] = s.cells;
-  mgfv::Mesh mesh = s.loaded                                   ? *s.loaded
-                    : s.generator == Generator::box_hexahedra    ? mgfv::box_hexahedra(nx, ny, nz, s.lengths, s.origin)
-                    : s.generator == Generator::box_tetrahedra ? mgfv::box_tetrahedra(nx, ny, nz, s.lengths, s.origin)
-                                                               : mgfv::box_mixed(nx, ny, nz, s.lengths, s.origin);
-  if (s.jitter > 0.0) mgfv::jitter(mesh, s.jitter, s.seed);
+  evtol::mgfv::Mesh mesh = s.loaded                                   ? *s.loaded
+                    : s.generator == Generator::box_hexahedra    ? evtol::mgfv::box_hexahedra(nx, ny, nz, s.lengths, s.origin)
+                    : s.generator == Generator::box_tetrahedra ? evtol::mgfv::box_tetrahedra(nx, ny, nz, s.lengths, s.origin)
+                                                               : evtol::mgfv::box_mixed(nx, ny, nz, s.lengths, s.origin);
+  if (s.jitter > 0.0) evtol::mgfv::jitter(mesh, s.jitter, s.seed);
   return mesh;
 }
 
-mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t) {
-  mgfv::Primitive w = c.initial;
+evtol::mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t) {
+  evtol::mgfv::Primitive w = c.initial;
   if (!c.vortex) return w;
   const Vortex& v = *c.vortex;
   const double g = c.op.gas.gamma;
@@ -360,8 +360,8 @@ mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double
   return w;
 }
 
-mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x) {
-  mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.initial;
+evtol::mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x) {
+  evtol::mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.initial;
   if (c.pulse) {
     const double g = std::exp(-(x - c.pulse->centre).squaredNorm() / (c.pulse->width * c.pulse->width));
     w.rho *= 1.0 + c.pulse->rho * g;

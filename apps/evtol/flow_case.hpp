@@ -56,7 +56,7 @@ enum class Generator { box_hexahedra, box_tetrahedra, box_mixed };
 
 struct MeshSpec {
   std::optional<std::filesystem::path> file;     // a Gmsh mesh instead of a generator
-  std::shared_ptr<const mgfv::Mesh> loaded;      // the file's mesh, read with the case
+  std::shared_ptr<const evtol::mgfv::Mesh> loaded;      // the file's mesh, read with the case
   Generator generator = Generator::box_hexahedra;
   std::string generator_name = "box_hexahedra";
   std::array<int, 3> cells{1, 1, 1};
@@ -69,7 +69,7 @@ struct MeshSpec {
 
 struct Region {
   Eigen::Vector3d min, max;
-  mgfv::Primitive state;
+  evtol::mgfv::Primitive state;
 };
 
 /// The isentropic vortex of Yee et al. about the z axis, in the units of the default state:
@@ -92,7 +92,7 @@ struct Pulse {
 struct Boundary {
   std::string tag;
   std::string kind_name;
-  mgfv::BoundaryCondition condition;
+  evtol::mgfv::BoundaryCondition condition;
 };
 
 enum class MotionKind { none, rigid, deformation, piston };
@@ -120,7 +120,7 @@ struct FlowCase {
   std::string name;    // the file's stem
   std::string source;  // the file
   MeshSpec mesh;
-  mgfv::Primitive initial;
+  evtol::mgfv::Primitive initial;
   std::vector<Region> regions;
   std::optional<Vortex> vortex;
   std::optional<Pulse> pulse;
@@ -128,8 +128,8 @@ struct FlowCase {
   Motion motion;
   double dt = 0.0;
   double end_time = 0.0;
-  mgfv::OperatorSettings op;
-  mgfv::DualTimeSettings dual;
+  evtol::mgfv::OperatorSettings op;
+  evtol::mgfv::DualTimeSettings dual;
   std::string limiter_name = "van_leer_recast";
   int every = 10;
   bool cells_csv = false;
@@ -145,12 +145,12 @@ struct FlowCase {
 [[nodiscard]] std::string required_choice(CaseFile& c, const std::string& file, const std::string& key,
                                           const std::vector<std::string>& allowed);
 /// rho, u, p under `prefix`, each defaulting to the fallback's.
-[[nodiscard]] mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const mgfv::Primitive& fallback);
+[[nodiscard]] evtol::mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const evtol::mgfv::Primitive& fallback);
 /// The condition of table `prefix` (kind and, for a far field, its state) for tag `tag`.
 [[nodiscard]] Boundary read_boundary(CaseFile& c, const std::string& file, const std::string& prefix,
-                                     const std::string& tag, const mgfv::Primitive& far);
+                                     const std::string& tag, const evtol::mgfv::Primitive& far);
 /// A mesh file (VTK .vtu, else Gmsh), its errors located at `key`.
-[[nodiscard]] mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path);
+[[nodiscard]] evtol::mgfv::Mesh read_mesh_file(CaseFile& c, const std::string& key, const std::filesystem::path& path);
 
 /// Reads the whole case (and rejects unknown keys). `file`: the case file (its stem names the
 /// case); `boundary_names`: the tables under [boundary], from CaseFile::table_names("boundary").
@@ -158,14 +158,14 @@ struct FlowCase {
                                       const std::vector<std::string>& boundary_names);
 
 /// The mesh the case asks for: generated, jittered, faces built (not renumbered).
-[[nodiscard]] mgfv::Mesh generate_mesh(const MeshSpec& spec);
+[[nodiscard]] evtol::mgfv::Mesh generate_mesh(const MeshSpec& spec);
 
 /// The initial state at a point: the default, the vortex, the pulse, then the regions in order.
-[[nodiscard]] mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x);
+[[nodiscard]] evtol::mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x);
 
 /// The vortex carried by the default velocity for a time t, at a point (exact for the Euler
 /// equations in an unbounded domain).
-[[nodiscard]] mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t);
+[[nodiscard]] evtol::mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x, double t);
 
 /// The prescribed node positions x(t) from the positions x0 at t = 0, with b_min, b_max the
 /// bounding box of x0 (s = (x0 - b_min) / (b_max - b_min) the scaled coordinates):

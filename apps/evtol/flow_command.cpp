@@ -43,19 +43,19 @@ namespace {
 
 using flow::FlowCase;
 
-mgfv::NodeCoords coords_of(const Eigen::Matrix3Xd& x) {
-  mgfv::NodeCoords n;
-  n.resize(static_cast<mgfv::Index>(x.cols()));
-  for (Eigen::Index i = 0; i < x.cols(); ++i) n.set(static_cast<mgfv::Index>(i), x.col(i));
+evtol::mgfv::NodeCoords coords_of(const Eigen::Matrix3Xd& x) {
+  evtol::mgfv::NodeCoords n;
+  n.resize(static_cast<evtol::mgfv::Index>(x.cols()));
+  for (Eigen::Index i = 0; i < x.cols(); ++i) n.set(static_cast<evtol::mgfv::Index>(i), x.col(i));
   return n;
 }
 
 using flow::CellsAt;
 
-CellsAt cells_of(const mgfv::Mesh& mesh, const Eigen::Matrix3Xd& x) {
-  const mgfv::CellGeometry g = mgfv::cell_geometry(mesh, coords_of(x));
+CellsAt cells_of(const evtol::mgfv::Mesh& mesh, const Eigen::Matrix3Xd& x) {
+  const evtol::mgfv::CellGeometry g = evtol::mgfv::cell_geometry(mesh, coords_of(x));
   CellsAt c{g.volume, Eigen::Matrix3Xd(3, g.size())};
-  for (mgfv::Index i = 0; i < g.size(); ++i) c.centre.col(i) = g.centroid(i);
+  for (evtol::mgfv::Index i = 0; i < g.size(); ++i) c.centre.col(i) = g.centroid(i);
   return c;
 }
 
@@ -63,17 +63,17 @@ std::string join_names(const std::vector<std::string>& names) { return fmt::form
 
 // Every condition names a tag of the mesh and every tag of the mesh has a condition; returns the
 // conditions by tag index.
-std::vector<mgfv::BoundaryCondition> match_tags(const CaseFile& c, const FlowCase& f, const mgfv::Mesh& mesh) {
+std::vector<evtol::mgfv::BoundaryCondition> match_tags(const CaseFile& c, const FlowCase& f, const evtol::mgfv::Mesh& mesh) {
   for (const flow::Boundary& b : f.boundaries) {
-    if (mesh.find_tag(b.tag) == mgfv::no_tag) {
+    if (mesh.find_tag(b.tag) == evtol::mgfv::no_tag) {
       throw c.error_at("boundary." + b.tag, fmt::format("a boundary condition for tag '{}', which the mesh lacks "
                                                         "(the mesh's tags: {})",
                                                         b.tag, join_names(mesh.tag_names())));
     }
   }
-  std::vector<mgfv::BoundaryCondition> conditions(static_cast<std::size_t>(mesh.num_tags()));
+  std::vector<evtol::mgfv::BoundaryCondition> conditions(static_cast<std::size_t>(mesh.num_tags()));
   std::vector<std::string> missing;
-  for (mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
+  for (evtol::mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
     const std::string& name = mesh.tag_names()[static_cast<std::size_t>(t)];
     bool found = false;
     for (const flow::Boundary& b : f.boundaries) {
@@ -96,7 +96,7 @@ std::vector<mgfv::BoundaryCondition> match_tags(const CaseFile& c, const FlowCas
 
 // The motion must keep every cell's volume positive; checked at a few times before the run (and
 // at every step during it).
-void check_motion(const CaseFile& c, const FlowCase& f, const mgfv::Mesh& mesh, const flow::NodeMotion& motion,
+void check_motion(const CaseFile& c, const FlowCase& f, const evtol::mgfv::Mesh& mesh, const flow::NodeMotion& motion,
                   int steps) {
   if (f.motion.kind == flow::MotionKind::none) return;
   const int samples = std::min(steps, 32);
@@ -121,17 +121,17 @@ class Unphysical : public std::runtime_error {
 };
 
 // The first cell whose state is not physical, if any.
-std::optional<mgfv::Index> unphysical_cell(const mgfv::States& q, const mgfv::IdealGas& gas) {
+std::optional<evtol::mgfv::Index> unphysical_cell(const evtol::mgfv::States& q, const evtol::mgfv::IdealGas& gas) {
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
-    const mgfv::Conserved s = q.col(c);
-    const mgfv::Primitive w = gas.primitive(s);
-    if (!s.allFinite() || !(w.rho > 0.0) || !(w.p > 0.0)) return static_cast<mgfv::Index>(c);
+    const evtol::mgfv::Conserved s = q.col(c);
+    const evtol::mgfv::Primitive w = gas.primitive(s);
+    if (!s.allFinite() || !(w.rho > 0.0) || !(w.p > 0.0)) return static_cast<evtol::mgfv::Index>(c);
   }
   return std::nullopt;
 }
 
-std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& cells, const mgfv::States& q, double t) {
-  const mgfv::IdealGas& gas = f.op.gas;
+std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& cells, const evtol::mgfv::States& q, double t) {
+  const evtol::mgfv::IdealGas& gas = f.op.gas;
   flow::ErrorNorms e;
   e.kind = f.exact.kind_name;
   e.time = t;
@@ -148,9 +148,9 @@ std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& ce
     case flow::ExactKind::sod: {
       const Eigen::Vector3d mid = f.mesh.origin + 0.5 * f.mesh.lengths;
       const double x0 = f.mesh.origin.x(), x1 = x0 + f.mesh.lengths.x(), xd = f.exact.position;
-      const mgfv::Primitive l = flow::initial_state(f, {0.5 * (x0 + xd), mid.y(), mid.z()});
-      const mgfv::Primitive r = flow::initial_state(f, {0.5 * (xd + x1), mid.y(), mid.z()});
-      const mgfv::ExactRiemann exact({l.rho, l.u.x(), l.p}, {r.rho, r.u.x(), r.p}, gas.gamma);
+      const evtol::mgfv::Primitive l = flow::initial_state(f, {0.5 * (x0 + xd), mid.y(), mid.z()});
+      const evtol::mgfv::Primitive r = flow::initial_state(f, {0.5 * (xd + x1), mid.y(), mid.z()});
+      const evtol::mgfv::ExactRiemann exact({l.rho, l.u.x(), l.p}, {r.rho, r.u.x(), r.p}, gas.gamma);
       for (Eigen::Index c = 0; c < q.cols(); ++c) {
         const double s = t > 0.0 ? (cells.centre(0, c) - xd) / t : (cells.centre(0, c) < xd ? -1e300 : 1e300);
         add(c, q(0, c) - exact.sample(s).rho);
@@ -164,7 +164,7 @@ std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& ce
       return e;
     }
     case flow::ExactKind::free_stream: {
-      const mgfv::Conserved inf = gas.conserved(f.initial);
+      const evtol::mgfv::Conserved inf = gas.conserved(f.initial);
       double worst = 0.0;
       for (Eigen::Index c = 0; c < q.cols(); ++c) worst = std::max(worst, (q.col(c) - inf).cwiseAbs().maxCoeff());
       e.values = {{"max_abs_q_minus_q_inf", worst}};
@@ -179,25 +179,25 @@ std::optional<flow::ErrorNorms> error_norms(const FlowCase& f, const CellsAt& ce
 class MeshGrid final : public flow::FlowGrid {
  public:
   MeshGrid(const CaseFile& c, const FlowCase& f, int steps) : motion_name_(f.motion.kind_name) {
-    mgfv::CellRenumbering renumbering;
-    mgfv::MeshReport report;
+    evtol::mgfv::CellRenumbering renumbering;
+    evtol::mgfv::MeshReport report;
     try {
       mesh_ = flow::generate_mesh(f.mesh);
-      if (f.mesh.renumber) renumbering = mgfv::renumber_cells(mesh_);
-      report = mgfv::check_mesh(mesh_);
-    } catch (const mgfv::MeshError& e) {
+      if (f.mesh.renumber) renumbering = evtol::mgfv::renumber_cells(mesh_);
+      report = evtol::mgfv::check_mesh(mesh_);
+    } catch (const evtol::mgfv::MeshError& e) {
       throw CaseError(fmt::format("{}: [mesh]: {}", f.source, e.what()));
     }
-    const std::vector<mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh_);
-    for (mgfv::Index t = 0; t < mesh_.num_tags(); ++t) {
-      const mgfv::BoundaryKind kind = conditions[static_cast<std::size_t>(t)].kind;
-      if (kind == mgfv::BoundaryKind::far_field) continue;
-      const char* name = kind == mgfv::BoundaryKind::slip_wall ? "slip_wall"
-                         : kind == mgfv::BoundaryKind::ground  ? "ground"
+    const std::vector<evtol::mgfv::BoundaryCondition> conditions = match_tags(c, f, mesh_);
+    for (evtol::mgfv::Index t = 0; t < mesh_.num_tags(); ++t) {
+      const evtol::mgfv::BoundaryKind kind = conditions[static_cast<std::size_t>(t)].kind;
+      if (kind == evtol::mgfv::BoundaryKind::far_field) continue;
+      const char* name = kind == evtol::mgfv::BoundaryKind::slip_wall ? "slip_wall"
+                         : kind == evtol::mgfv::BoundaryKind::ground  ? "ground"
                                                                : "symmetry";
       walls_.push_back(flow::WallTag{mesh_.tag_names()[static_cast<std::size_t>(t)], name, t});
     }
-    motion_ = std::make_unique<flow::NodeMotion>(f.motion, mgfv::node_positions(mesh_.nodes()));
+    motion_ = std::make_unique<flow::NodeMotion>(f.motion, evtol::mgfv::node_positions(mesh_.nodes()));
     check_motion(c, f, mesh_, *motion_, steps);
 
     info_.generator = f.mesh.generator_name;
@@ -205,20 +205,20 @@ class MeshGrid final : public flow::FlowGrid {
     info_.nodes = report.nodes;
     info_.faces = report.faces;
     info_.boundary_faces = report.boundary_faces;
-    for (int k = 0; k < mgfv::num_cell_types; ++k)
+    for (int k = 0; k < evtol::mgfv::num_cell_types; ++k)
       info_.cells_by_type[static_cast<std::size_t>(k)] = report.cells_by_type[static_cast<std::size_t>(k)];
     info_.volume_start = report.total_volume;
     info_.renumbered = renumbering.applied;
-    info_.bandwidth_before = f.mesh.renumber ? renumbering.bandwidth_before : mgfv::cell_bandwidth(mesh_);
+    info_.bandwidth_before = f.mesh.renumber ? renumbering.bandwidth_before : evtol::mgfv::cell_bandwidth(mesh_);
     info_.bandwidth_after = f.mesh.renumber ? renumbering.bandwidth_after : info_.bandwidth_before;
-    op_ = std::make_unique<mgfv::EulerOperator>(mgfv::solver_topology(mesh_), conditions, f.op);
+    op_ = std::make_unique<evtol::mgfv::EulerOperator>(evtol::mgfv::solver_topology(mesh_), conditions, f.op);
   }
 
-  [[nodiscard]] mgfv::Index cells() const override { return mesh_.num_cells(); }
+  [[nodiscard]] evtol::mgfv::Index cells() const override { return mesh_.num_cells(); }
   [[nodiscard]] Eigen::Matrix3Xd nodes(double t) const override { return motion_->at(t); }
   [[nodiscard]] CellsAt cells_at(double t) const override { return cells_of(mesh_, motion_->at(t)); }
 
-  void begin_step(double t_old, double t_new, const mgfv::States& q) override {
+  void begin_step(double t_old, double t_new, const evtol::mgfv::States& q) override {
     // The new positions of one step are the old ones of the next.
     Eigen::Matrix3Xd x_old = t_old == t_last_ && x_last_.cols() > 0 ? std::move(x_last_) : motion_->at(t_old);
     x_last_ = motion_->at(t_new);
@@ -231,24 +231,24 @@ class MeshGrid final : public flow::FlowGrid {
     }
   }
 
-  [[nodiscard]] mgfv::EulerOperator& op() override { return *op_; }
-  [[nodiscard]] std::string where_is(mgfv::Index) const override { return {}; }
+  [[nodiscard]] evtol::mgfv::EulerOperator& op() override { return *op_; }
+  [[nodiscard]] std::string where_is(evtol::mgfv::Index) const override { return {}; }
   [[nodiscard]] std::unique_ptr<flow::VtkSeries> vtk_series() const override {
     return std::make_unique<flow::VtkSeries>(mesh_);
   }
   [[nodiscard]] std::string describe() const override { return fmt::format("motion {}", motion_name_); }
 
  private:
-  mgfv::Mesh mesh_;
+  evtol::mgfv::Mesh mesh_;
   std::string motion_name_;
   std::unique_ptr<flow::NodeMotion> motion_;
-  std::unique_ptr<mgfv::EulerOperator> op_;
+  std::unique_ptr<evtol::mgfv::EulerOperator> op_;
   double t_last_ = std::numeric_limits<double>::quiet_NaN();
   Eigen::Matrix3Xd x_last_;
 };
 
 // A FlowError's message with the cell's place in the grid after its number.
-std::string placed(const mgfv::FlowError& e, const flow::FlowGrid& grid) {
+std::string placed(const evtol::mgfv::FlowError& e, const flow::FlowGrid& grid) {
   std::string message = e.what();
   const std::string cell = fmt::format("cell {}", e.cell());
   if (const std::size_t at = message.find(cell); at != std::string::npos) {
@@ -284,7 +284,7 @@ class Progress {
   bool shown_ = false;
 };
 
-const char* stop_name(mgfv::InnerStop s) { return mgfv::to_string(s); }
+const char* stop_name(evtol::mgfv::InnerStop s) { return evtol::mgfv::to_string(s); }
 
 void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir) {
   const auto& m = s.mesh;
@@ -305,8 +305,8 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
       "  inner iterations: mean {:.1f}, max {}; worst final residual {:.2e} (drop {:.2e}); stops: {} {}, "
       "{} {}, {} {}\n",
       in.mean_iterations(), in.max_iterations, in.worst_final_residual, in.worst_residual_drop, in.stops[0],
-      stop_name(mgfv::InnerStop::relative_drop), in.stops[1], stop_name(mgfv::InnerStop::absolute_floor), in.stops[2],
-      stop_name(mgfv::InnerStop::iteration_cap));
+      stop_name(evtol::mgfv::InnerStop::relative_drop), in.stops[1], stop_name(evtol::mgfv::InnerStop::absolute_floor), in.stops[2],
+      stop_name(evtol::mgfv::InnerStop::iteration_cap));
   if (s.error) {
     fmt::print("  error against the exact {} solution at t = {:.6g}:", s.error->kind, s.error->time);
     for (const auto& [name, v] : s.error->values) fmt::print(" {} {:.4e}", name, v);
@@ -344,7 +344,7 @@ int run_flow(const CommandOptions& options) {
   CaseFile c = CaseFile::from_file(*options.case_path);
   c.apply_overrides(options.overrides);
   FlowCase f = flow::read_flow_case(c, *options.case_path, c.table_names("boundary"));
-  const mgfv::IdealGas& gas = f.op.gas;
+  const evtol::mgfv::IdealGas& gas = f.op.gas;
   const int steps = std::max(1, static_cast<int>(std::ceil(f.end_time / f.dt - 1e-9)));
 
   // The grid: one mesh (generated, renumbered, checked: the library logs the bandwidth and the
@@ -358,13 +358,13 @@ int run_flow(const CommandOptions& options) {
       "relative drop {:g}, floor {:g}",
       f.name, steps, f.dt, f.end_time, f.op.second_order ? 2 : 1,
       f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), g.describe(),
-      mgfv::to_string(f.dual.scheme), f.dual.cfl,
+      evtol::mgfv::to_string(f.dual.scheme), f.dual.cfl,
       f.dual.max_iterations, f.dual.relative_drop, f.dual.absolute_floor);
 
   // The initial state at the cell centroids.
   const CellsAt cells0 = g.cells_at(0.0);
-  mgfv::States q(5, g.cells());
-  for (mgfv::Index i = 0; i < g.cells(); ++i) q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
+  evtol::mgfv::States q(5, g.cells());
+  for (evtol::mgfv::Index i = 0; i < g.cells(); ++i) q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
 
   flow::FlowSummary s;
   for (const flow::WallTag& w : g.walls()) s.walls.push_back(flow::WallRecord{w.name, w.kind, 0.0, Eigen::Vector3d::Zero()});
@@ -381,8 +381,8 @@ int run_flow(const CommandOptions& options) {
 
   // A uniform flow must stay uniform: its worst deviation over every step, not only the last.
   const bool free_stream = f.exact.kind == flow::ExactKind::free_stream;
-  const mgfv::Conserved q_inf = gas.conserved(f.initial);
-  const auto deviation = [&](const mgfv::States& state) {
+  const evtol::mgfv::Conserved q_inf = gas.conserved(f.initial);
+  const auto deviation = [&](const evtol::mgfv::States& state) {
     return state.cols() > 0 ? (state.colwise() - q_inf).cwiseAbs().maxCoeff() : 0.0;
   };
   if (free_stream) s.max_freestream_deviation = deviation(q);
@@ -390,23 +390,23 @@ int run_flow(const CommandOptions& options) {
   OutputDir out(options.out_dir);
   const std::unique_ptr<flow::VtkSeries> series = g.vtk_series();
   double t_old = 0.0;
-  series->write(out, 0, 0.0, g.nodes(0.0), q, gas);
+  series->write(out.folder(), 0, 0.0, g.nodes(0.0), q, gas);
 
   Progress progress;
   const int log_every = steps <= 50 ? 1 : (steps + 19) / 20;
   int done = 0;
-  mgfv::States trial;
+  evtol::mgfv::States trial;
   for (int n = 1; n <= steps; ++n) {
     const double t_new = n == steps ? f.end_time : n * f.dt;
     try {
       g.begin_step(t_old, t_new, q);
       trial = q;
-      const mgfv::InnerReport r = mgfv::solve_step(g.op(), trial, f.dual);
+      const evtol::mgfv::InnerReport r = evtol::mgfv::solve_step(g.op(), trial, f.dual);
       if (const auto bad = unphysical_cell(trial, gas)) {
-        const mgfv::Conserved state = trial.col(*bad);
-        const mgfv::Primitive w = gas.primitive(state);
+        const evtol::mgfv::Conserved state = trial.col(*bad);
+        const evtol::mgfv::Primitive w = gas.primitive(state);
         throw Unphysical(fmt::format("{} at the end of the step; velocity ({:.6g}, {:.6g}, {:.6g}), pressure {:.6g}",
-                                     placed(mgfv::FlowError(*bad, g.cells_at(t_new).centre.col(*bad), state), g),
+                                     placed(evtol::mgfv::FlowError(*bad, g.cells_at(t_new).centre.col(*bad), state), g),
                                      w.u.x(), w.u.y(), w.u.z(), w.p));
       }
       q = trial;
@@ -425,10 +425,10 @@ int run_flow(const CommandOptions& options) {
       spdlog::log(loud ? spdlog::level::info : spdlog::level::debug,
                   "step {}/{}: t = {:.6g}, {} inner iterations, residual {:.3e} -> {:.3e} (drop {:.2e}), {}", n, steps,
                   t_new, r.iterations, r.first_residual, r.final_residual,
-                  r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, mgfv::to_string(r.stop));
+                  r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, evtol::mgfv::to_string(r.stop));
       progress.show(n, steps, t_new, f.end_time);
-      if (n % f.every == 0 || n == steps) series->write(out, n, t_new, g.nodes(t_new), q, gas);
-    } catch (const mgfv::FlowError& e) {
+      if (n % f.every == 0 || n == steps) series->write(out.folder(), n, t_new, g.nodes(t_new), q, gas);
+    } catch (const evtol::mgfv::FlowError& e) {
       s.status = "diverged";
       s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}), inner iteration at the half level: {}", n, steps,
                               t_old, t_new, placed(e, g));
@@ -458,8 +458,8 @@ int run_flow(const CommandOptions& options) {
   for (double v : cells.volume) s.mesh.volume_end += v;
   s.error = error_norms(f, cells, q, t_old);
   g.add_to(s);
-  if (series->last_step() != done) series->write(out, done, t_old, g.nodes(t_old), q, gas);
-  series->write_index(out);
+  if (series->last_step() != done) series->write(out.folder(), done, t_old, g.nodes(t_old), q, gas);
+  series->write_index(out.folder());
   s.flow_files = series->files();
   s.last_saved_step = series->last_step();
   if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);

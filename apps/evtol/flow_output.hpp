@@ -17,60 +17,18 @@
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/ideal_gas.hpp"
 #include "mgfv/mesh.hpp"
+#include "io/vtk_series.hpp"
 #include "output_dir.hpp"
 
-class vtkUnstructuredGrid;
 
 namespace evtol::app::flow {
 
-/// The cells of a mesh as a VTK unstructured grid per saved step: the node positions at that
-/// time and the cell data rho, velocity (3 components), p, Mach and cell_type (0 tetra,
-/// 1 pyramid, 2 prism, 3 hexa, as mgfv::CellType). Prisms are written as VTK_WEDGE through
-/// mgfv::vtk_wedge_to_prism.
-///
-/// One mesh is written as flow/step_NNNNNN.vtu. The domains of a tree (several meshes with
-/// their names) are written as a multiblock file, flow/step_NNNNNN.vtm, with one named block
-/// per domain in flow/step_NNNNNN/ (ParaView shows and hides them by name), each with a cell
-/// array `domain` (the mesh's index). The nodes and states passed in are those of all meshes
-/// side by side, in the order given.
-class VtkSeries {
- public:
-  explicit VtkSeries(const mgfv::Mesh& mesh);
-  VtkSeries(const std::vector<const mgfv::Mesh*>& meshes, std::vector<std::string> names);
-  ~VtkSeries();
-  VtkSeries(const VtkSeries&) = delete;
-  VtkSeries& operator=(const VtkSeries&) = delete;
+using io::VtkSeries;
 
-  /// Writes flow/step_<step>.vtu or .vtm (six digits) into `out`.
-  void write(const OutputDir& out, int step, double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q,
-             const mgfv::IdealGas& gas);
-  /// Sets the grids' nodes and cell data without writing (for pictures of them).
-  void update(double t, const Eigen::Matrix3Xd& nodes, const mgfv::States& q, const mgfv::IdealGas& gas);
-  /// All cells as last updated or written, in one grid (the domains appended in order, with
-  /// their `domain` array): nodes and the cell arrays rho, velocity, p, Mach.
-  [[nodiscard]] vtkUnstructuredGrid* grid();
-  /// Writes the index of the files written so far, flow.pvd.
-  void write_index(const OutputDir& out) const;
-
-  [[nodiscard]] bool multiblock() const { return !names_.empty(); }
-  [[nodiscard]] int files() const { return static_cast<int>(written_.size()); }
-  /// The step of the last file written, -1 before the first.
-  [[nodiscard]] int last_step() const { return written_.empty() ? -1 : written_.back().first; }
-  /// The file of a step, relative to the output folder.
-  [[nodiscard]] std::string step_file(int step) const;
-
- private:
-  struct Block;
-  std::vector<std::unique_ptr<Block>> blocks_;
-  std::vector<std::string> names_;  // empty: one mesh, .vtu
-  struct Appended;
-  std::unique_ptr<Appended> all_;  // the blocks in one grid, made on the first call of grid()
-  std::vector<std::pair<int, double>> written_;  // (step, t)
-};
 
 /// cells.csv: x, y, z (cell centroid), rho, u, v, w, p per cell.
-void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& centres, const mgfv::States& q,
-                     const mgfv::IdealGas& gas);
+void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& centres, const evtol::mgfv::States& q,
+                     const evtol::mgfv::IdealGas& gas);
 
 /// Volume integrals of the conserved variables.
 struct Totals {
@@ -78,7 +36,7 @@ struct Totals {
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double energy = 0.0;
 };
-[[nodiscard]] Totals totals(const std::vector<double>& volumes, const mgfv::States& q);
+[[nodiscard]] Totals totals(const std::vector<double>& volumes, const evtol::mgfv::States& q);
 
 /// The inner (pseudo-time) iterations over the run.
 struct InnerStatistics {
@@ -87,8 +45,8 @@ struct InnerStatistics {
   int max_iterations = 0;
   double worst_final_residual = 0.0;  // largest final RMS residual of a step
   double worst_residual_drop = 0.0;   // largest final / first residual of a step
-  std::array<int, 3> stops{};         // by mgfv::InnerStop
-  void add(const mgfv::InnerReport& r);
+  std::array<int, 3> stops{};         // by evtol::mgfv::InnerStop
+  void add(const evtol::mgfv::InnerReport& r);
   [[nodiscard]] double mean_iterations() const { return steps > 0 ? static_cast<double>(iterations) / steps : 0.0; }
 };
 
@@ -102,7 +60,7 @@ struct ErrorNorms {
 struct MeshInfo {
   std::string generator;
   int cells = 0, nodes = 0, faces = 0, boundary_faces = 0;
-  std::array<int, mgfv::num_cell_types> cells_by_type{};
+  std::array<int, evtol::mgfv::num_cell_types> cells_by_type{};
   double volume_start = 0.0, volume_end = 0.0;
   bool renumbered = false;
   int bandwidth_before = 0, bandwidth_after = 0;

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "grid/surface_picture.hpp"
+#include "surface_picture.hpp"
 
 class vtkUnstructuredGrid;
 

@@ -30,31 +30,31 @@ std::string join(const std::vector<std::string>& names) { return fmt::format("{}
 // What the reader learnt of a domain's mesh beyond the mesh itself: for a generated one its
 // outer shape (the domain's own surface) and, for a shell, its inner shape (the hole).
 struct DomainMesh {
-  mgfv::Mesh mesh;
+  evtol::mgfv::Mesh mesh;
   std::string source;
-  std::optional<mgfv::StarShape> outer, inner;
+  std::optional<evtol::mgfv::StarShape> outer, inner;
   std::string inner_tag;
 };
 
-double shape_size(const mgfv::StarShape& s) {
+double shape_size(const evtol::mgfv::StarShape& s) {
   switch (s.kind) {
-    case mgfv::StarKind::box:
+    case evtol::mgfv::StarKind::box:
       return s.half_extents.maxCoeff();
-    case mgfv::StarKind::sphere:
+    case evtol::mgfv::StarKind::sphere:
       return s.radius;
-    case mgfv::StarKind::cylinder:
+    case evtol::mgfv::StarKind::cylinder:
       return std::max(s.radius, s.half_height);
   }
   return 1.0;
 }
 
-std::string describe(const mgfv::StarShape& s) {
+std::string describe(const evtol::mgfv::StarShape& s) {
   switch (s.kind) {
-    case mgfv::StarKind::box:
+    case evtol::mgfv::StarKind::box:
       return fmt::format("a box of half extents {} at {}", point(s.half_extents), point(s.centre));
-    case mgfv::StarKind::sphere:
+    case evtol::mgfv::StarKind::sphere:
       return fmt::format("a sphere of radius {:.6g} at {}", s.radius, point(s.centre));
-    case mgfv::StarKind::cylinder:
+    case evtol::mgfv::StarKind::cylinder:
       return fmt::format("a cylinder of radius {:.6g} and half height {:.6g} along {} at {}", s.radius, s.half_height,
                          point(s.axes.col(2)), point(s.centre));
   }
@@ -65,30 +65,30 @@ bool parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return a.normalized().cross(b.normalized()).norm() <= same_tolerance;
 }
 
-bool same_surface(const mgfv::StarShape& a, const mgfv::StarShape& b) {
+bool same_surface(const evtol::mgfv::StarShape& a, const evtol::mgfv::StarShape& b) {
   const double tol = same_tolerance * std::max(shape_size(a), shape_size(b));
   if (a.kind != b.kind || (a.centre - b.centre).norm() > tol) return false;
   switch (a.kind) {
-    case mgfv::StarKind::box:
+    case evtol::mgfv::StarKind::box:
       return (a.half_extents - b.half_extents).cwiseAbs().maxCoeff() <= tol;
-    case mgfv::StarKind::sphere:
+    case evtol::mgfv::StarKind::sphere:
       return std::abs(a.radius - b.radius) <= tol;
-    case mgfv::StarKind::cylinder:
+    case evtol::mgfv::StarKind::cylinder:
       return std::abs(a.radius - b.radius) <= tol && std::abs(a.half_height - b.half_height) <= tol &&
              parallel(a.axes.col(2), b.axes.col(2));
   }
   return false;
 }
 
-mgfv::StarShape read_shape(CaseFile& c, const std::string& file, const std::string& prefix) {
+evtol::mgfv::StarShape read_shape(CaseFile& c, const std::string& file, const std::string& prefix) {
   const std::string kind = required_choice(c, file, prefix + ".kind", {"box", "sphere", "cylinder"});
   const Eigen::Vector3d centre = vec(c.vector3(prefix + ".centre"));
   try {
-    if (kind == "box") return mgfv::star_box(centre, vec(c.vector3(prefix + ".half_extents", Bounds::positive())));
-    if (kind == "sphere") return mgfv::star_sphere(centre, c.number(prefix + ".radius", Bounds::positive()));
+    if (kind == "box") return evtol::mgfv::star_box(centre, vec(c.vector3(prefix + ".half_extents", Bounds::positive())));
+    if (kind == "sphere") return evtol::mgfv::star_sphere(centre, c.number(prefix + ".radius", Bounds::positive()));
     const Eigen::Vector3d axis = vec(c.vector3(prefix + ".axis"));
     if (!(axis.norm() > 0.0)) throw c.error_at(prefix + ".axis", "expected a nonzero axis");
-    return mgfv::star_cylinder(centre, axis, c.number(prefix + ".radius", Bounds::positive()),
+    return evtol::mgfv::star_cylinder(centre, axis, c.number(prefix + ".radius", Bounds::positive()),
                                c.number(prefix + ".half_height", Bounds::positive()));
   } catch (const std::invalid_argument& e) {
     throw c.error_at(prefix, e.what());
@@ -129,14 +129,14 @@ DomainMesh read_domain_mesh(CaseFile& c, const std::string& file, const std::str
     return m;
   }
   m.source = required_choice(c, file, p + ".generator", {"star_ball", "star_shell"});
-  mgfv::StarGrid g;
+  evtol::mgfv::StarGrid g;
   const Bounds count{1.0, 10000.0, false, "an integer in [1, 10000]"};
   const std::array<double, 3> n = c.vector3(p + ".cells", count);
   for (std::size_t i = 0; i < 3; ++i) {
     if (n[i] != std::floor(n[i])) {
       throw c.error_at(p + ".cells", fmt::format("expected whole numbers of cells; element {} is {:g}", i + 1, n[i]));
     }
-    g.cells[i] = static_cast<mgfv::Index>(n[i]);
+    g.cells[i] = static_cast<evtol::mgfv::Index>(n[i]);
   }
   g.layers = integer_or(c, p + ".layers", static_cast<int>(g.layers), 1, 10000);
   g.growth = c.number_or(p + ".growth", g.growth, Bounds::positive());
@@ -150,7 +150,7 @@ DomainMesh read_domain_mesh(CaseFile& c, const std::string& file, const std::str
     m.outer = read_shape(c, file, p + ".shape");
     const std::string tag = c.text(p + ".surface_tag");
     try {
-      m.mesh = mgfv::star_ball(*m.outer, g, tag);
+      m.mesh = evtol::mgfv::star_ball(*m.outer, g, tag);
     } catch (const std::invalid_argument& e) {
       throw c.error_at(p, e.what());
     }
@@ -161,7 +161,7 @@ DomainMesh read_domain_mesh(CaseFile& c, const std::string& file, const std::str
   m.inner_tag = c.text(p + ".inner_tag");
   const std::array<std::string, 6> outer_tags = read_outer_tags(c, p);
   try {
-    m.mesh = mgfv::star_shell(*m.inner, *m.outer, g, m.inner_tag, outer_tags);
+    m.mesh = evtol::mgfv::star_shell(*m.inner, *m.outer, g, m.inner_tag, outer_tags);
   } catch (const std::invalid_argument& e) {
     throw c.error_at(p, e.what());
   }
@@ -230,23 +230,23 @@ void reject_misplaced(CaseFile& c, const std::string& name, bool root) {
 }
 
 // A generated child's outer surface must be the surface that its motion maps onto itself.
-void check_child_shape(CaseFile& c, const std::string& name, sliding::DomainShape shape, const Eigen::Vector3d& centre,
+void check_child_shape(CaseFile& c, const std::string& name, evtol::sliding::DomainShape shape, const Eigen::Vector3d& centre,
                        const Eigen::Vector3d& axis, const DomainMesh& m) {
   if (!m.outer) return;
   const std::string d = "domain." + name;
-  const mgfv::StarShape& s = *m.outer;
-  const bool kind_ok = (shape == sliding::DomainShape::sphere && s.kind == mgfv::StarKind::sphere) ||
-                       (shape == sliding::DomainShape::cylinder && s.kind == mgfv::StarKind::cylinder);
+  const evtol::mgfv::StarShape& s = *m.outer;
+  const bool kind_ok = (shape == evtol::sliding::DomainShape::sphere && s.kind == evtol::mgfv::StarKind::sphere) ||
+                       (shape == evtol::sliding::DomainShape::cylinder && s.kind == evtol::mgfv::StarKind::cylinder);
   if (!kind_ok) {
     throw c.error_at(d + ".shape", fmt::format("domain '{}' is a {}, but its mesh's outer surface is {}", name,
-                                               sliding::to_string(shape), describe(s)));
+                                               evtol::sliding::to_string(shape), describe(s)));
   }
   if ((s.centre - centre).norm() > same_tolerance * shape_size(s)) {
     throw c.error_at(d + ".centre", fmt::format("the centre {} is not that of the domain's mesh, {}: turning about it "
                                                 "would open a gap at the interface",
                                                 point(centre), describe(s)));
   }
-  if (shape == sliding::DomainShape::cylinder && !parallel(s.axes.col(2), axis)) {
+  if (shape == evtol::sliding::DomainShape::cylinder && !parallel(s.axes.col(2), axis)) {
     throw c.error_at(d + ".axis", fmt::format("the axis {} is not that of the domain's mesh, {}: a cylinder turns "
                                               "about its own axis only",
                                               point(axis), describe(s)));
@@ -254,8 +254,8 @@ void check_child_shape(CaseFile& c, const std::string& name, sliding::DomainShap
 }
 
 void check_tag(CaseFile& c, const std::string& key, const std::string& tag, const std::string& domain,
-               const mgfv::Mesh& mesh) {
-  if (mesh.find_tag(tag) == mgfv::no_tag) {
+               const evtol::mgfv::Mesh& mesh) {
+  if (mesh.find_tag(tag) == evtol::mgfv::no_tag) {
     throw c.error_at(key, fmt::format("'{}' is not a tag of the mesh of domain '{}' (its tags: {})", tag, domain,
                                       join(mesh.tag_names())));
   }
@@ -294,8 +294,8 @@ std::shared_ptr<TreeCase> read_tree_domains(CaseFile& c) {
     }
     dom.parent = parent_of.at(name);
     const std::string shape_name = required_choice(c, file, d + ".shape", {"sphere", "cylinder"});
-    const sliding::DomainShape shape =
-        shape_name == "sphere" ? sliding::DomainShape::sphere : sliding::DomainShape::cylinder;
+    const evtol::sliding::DomainShape shape =
+        shape_name == "sphere" ? evtol::sliding::DomainShape::sphere : evtol::sliding::DomainShape::cylinder;
     const Eigen::Vector3d centre = vec(c.vector3(d + ".centre"));
     const Eigen::Vector3d axis = vec(c.vector3(d + ".axis"));
     if (!(axis.norm() > 0.0)) throw c.error_at(d + ".axis", "expected a nonzero axis");
@@ -324,8 +324,8 @@ std::shared_ptr<TreeCase> read_tree_domains(CaseFile& c) {
     t->domains.push_back(std::move(dom));
   }
   bool first = true;
-  for (const sliding::Domain& dom : t->tree.domains()) {
-    const Eigen::Matrix3Xd x = mgfv::node_positions(dom.mesh.nodes());
+  for (const evtol::sliding::Domain& dom : t->tree.domains()) {
+    const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(dom.mesh.nodes());
     if (x.cols() == 0) continue;
     const Eigen::Vector3d lo = x.rowwise().minCoeff(), hi = x.rowwise().maxCoeff();
     t->box_min = first ? lo : Eigen::Vector3d(t->box_min.cwiseMin(lo));
@@ -335,15 +335,15 @@ std::shared_ptr<TreeCase> read_tree_domains(CaseFile& c) {
   return t;
 }
 
-void read_tree_boundaries(CaseFile& c, TreeCase& t, const mgfv::Primitive& far) {
+void read_tree_boundaries(CaseFile& c, TreeCase& t, const evtol::mgfv::Primitive& far) {
   const std::string file = c.source();
-  const sliding::DomainTree& tree = t.tree;
+  const evtol::sliding::DomainTree& tree = t.tree;
   std::vector<std::string> names;
   for (const TreeDomainInfo& d : t.domains) names.push_back(d.name);
   // The interface tags of each domain, with what they join.
   std::vector<std::map<std::string, std::string>> interface(static_cast<std::size_t>(tree.size()));
   for (int k = 0; k < tree.size(); ++k) {
-    const sliding::Domain& d = tree.domain(k);
+    const evtol::sliding::Domain& d = tree.domain(k);
     if (d.parent < 0) continue;
     const std::string& parent = tree.domain(d.parent).name;
     interface[static_cast<std::size_t>(k)][d.interface_tag_in_self] = fmt::format("its interface with '{}'", parent);
@@ -364,10 +364,10 @@ void read_tree_boundaries(CaseFile& c, TreeCase& t, const mgfv::Primitive& far) 
                                                      "tag: [boundary.{}.<tag>]",
                                                      name));
     }
-    const sliding::Domain& d = tree.domain(k);
+    const evtol::sliding::Domain& d = tree.domain(k);
     for (const std::string& tag : c.table_names(prefix)) {
       const std::string key = prefix + "." + tag;
-      if (d.mesh.find_tag(tag) == mgfv::no_tag) {
+      if (d.mesh.find_tag(tag) == evtol::mgfv::no_tag) {
         throw c.error_at(key, fmt::format("a boundary condition for tag '{}', which the mesh of domain '{}' lacks "
                                           "(its tags: {})",
                                           tag, name, join(d.mesh.tag_names())));
@@ -382,7 +382,7 @@ void read_tree_boundaries(CaseFile& c, TreeCase& t, const mgfv::Primitive& far) 
     }
   }
   for (int k = 0; k < tree.size(); ++k) {
-    const sliding::Domain& d = tree.domain(k);
+    const evtol::sliding::Domain& d = tree.domain(k);
     std::vector<std::string> missing;
     for (const std::string& tag : d.mesh.tag_names()) {
       if (interface[static_cast<std::size_t>(k)].contains(tag)) continue;
@@ -400,13 +400,13 @@ void read_tree_boundaries(CaseFile& c, TreeCase& t, const mgfv::Primitive& far) 
   }
 }
 
-sliding::RelativeMotions tree_motions(const TreeCase& t, double time) {
-  sliding::RelativeMotions m;
+evtol::sliding::RelativeMotions tree_motions(const TreeCase& t, double time) {
+  evtol::sliding::RelativeMotions m;
   for (int k = 0; k < t.tree.size(); ++k) {
-    const sliding::Domain& d = t.tree.domain(k);
+    const evtol::sliding::Domain& d = t.tree.domain(k);
     const TreeDomainInfo& info = t.domains[static_cast<std::size_t>(k)];
-    m.push_back(d.parent < 0 ? sliding::translation(time * info.velocity)
-                             : sliding::rotation_about(d.centre, d.axis, info.rate * time));
+    m.push_back(d.parent < 0 ? evtol::sliding::translation(time * info.velocity)
+                             : evtol::sliding::rotation_about(d.centre, d.axis, info.rate * time));
   }
   return m;
 }

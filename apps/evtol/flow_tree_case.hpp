@@ -47,7 +47,7 @@ struct TreeDomainInfo {
 };
 
 struct TreeCase {
-  sliding::DomainTree tree;             // meshes with faces, nodes at the reference pose
+  evtol::sliding::DomainTree tree;             // meshes with faces, nodes at the reference pose
   std::vector<TreeDomainInfo> domains;  // in the tree's order (parents before children)
   std::vector<std::vector<Boundary>> boundaries;  // per domain, its non-interface tags'
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero(), box_max = Eigen::Vector3d::Zero();  // all nodes
@@ -59,10 +59,10 @@ struct TreeCase {
 
 /// Reads the [boundary.<domain>.<tag>] tables into tree.boundaries; `far` is the default
 /// far-field state.
-void read_tree_boundaries(CaseFile& c, TreeCase& tree, const mgfv::Primitive& far);
+void read_tree_boundaries(CaseFile& c, TreeCase& tree, const evtol::mgfv::Primitive& far);
 
 /// The motions relative to the parents at time t: the root translated by velocity t, every
 /// child turned by rate t about its centre and axis.
-[[nodiscard]] sliding::RelativeMotions tree_motions(const TreeCase& tree, double t);
+[[nodiscard]] evtol::sliding::RelativeMotions tree_motions(const TreeCase& tree, double t);
 
 }  // namespace evtol::app::flow

@@ -32,15 +32,15 @@ class FlowGrid {
  public:
   virtual ~FlowGrid() = default;
 
-  [[nodiscard]] virtual mgfv::Index cells() const = 0;
+  [[nodiscard]] virtual evtol::mgfv::Index cells() const = 0;
   [[nodiscard]] virtual Eigen::Matrix3Xd nodes(double t) const = 0;
   [[nodiscard]] virtual CellsAt cells_at(double t) const = 0;
   /// Prepares op() for the step from t_old to t_new from the state q (throws what the motion
   /// or the interfaces refuse).
-  virtual void begin_step(double t_old, double t_new, const mgfv::States& q) = 0;
-  [[nodiscard]] virtual mgfv::EulerOperator& op() = 0;
+  virtual void begin_step(double t_old, double t_new, const evtol::mgfv::States& q) = 0;
+  [[nodiscard]] virtual evtol::mgfv::EulerOperator& op() = 0;
   /// Where a cell of op() lies, for messages: "" for one mesh, " (cell 12 of domain 'sphere')".
-  [[nodiscard]] virtual std::string where_is(mgfv::Index cell) const = 0;
+  [[nodiscard]] virtual std::string where_is(evtol::mgfv::Index cell) const = 0;
   /// After a step was accepted: the grid records its own figures (the interfaces).
   virtual void step_accepted() {}
   /// The VTK series of this grid's cells.

@@ -1,5 +1,5 @@
 // evtol fly --aero disk|blades: the paper's virtual flight test with the flow solved around the
-// aircraft (apps/evtol/cfd/coupled_flight.hpp). Writes what model mode writes (history.csv with
+// aircraft (libfsi/include/fsi/coupled_flight.hpp). Writes what model mode writes (history.csv with
 // the CFD columns added, summary.json, figures/) and flow_steps.csv (one row per flow step),
 // flow/ (the flow field as a ParaView series), grid/ (when the grid is made for the run);
 // checkpoints go to their own folder, which outlives a failed run.
@@ -17,11 +17,11 @@
 
 #include "case_file.hpp"
 #include "case_layout.hpp"
-#include "cfd/aircraft_tree.hpp"
-#include "cfd/checkpoint.hpp"
-#include "cfd/coupled_flight.hpp"
-#include "cfd/flight_flow_series.hpp"
-#include "cfd/restart_inputs.hpp"
+#include "fsi/aircraft_tree.hpp"
+#include "fsi/checkpoint.hpp"
+#include "fsi/coupled_flight.hpp"
+#include "flight_flow_series.hpp"
+#include "restart_inputs.hpp"
 #include "commands.hpp"
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
@@ -44,15 +44,15 @@ std::filesystem::path grid_folder(const std::filesystem::path& given) {
   return std::filesystem::exists(given / "grid" / "outer.msh") ? given / "grid" : given;
 }
 
-std::vector<flight::FlightSample> samples(const std::vector<cfd::CoupledRow>& rows, bool released_only) {
+std::vector<flight::FlightSample> samples(const std::vector<fsi::CoupledRow>& rows, bool released_only) {
   std::vector<flight::FlightSample> s;
-  for (const cfd::CoupledRow& r : rows) {
+  for (const fsi::CoupledRow& r : rows) {
     if (!released_only || r.released) s.push_back(r.sample);
   }
   return s;
 }
 
-void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wall, const std::filesystem::path& path) {
+void write_flow_steps(const fsi::CoupledFlight& f, const std::vector<double>& wall, const std::filesystem::path& path) {
   fmt::memory_buffer b;
   fmt::format_to(std::back_inserter(b),
                  "step,t_end_s,released,inner_iterations,residual_evaluations,first_residual,final_residual,inner_stop,sub_iterations,"
@@ -60,11 +60,11 @@ void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wa
                  "wall_torque_z_Nm,ground_footprint_m,max_ground_wind_mps,wall_time_s\n");
   const auto& recs = f.records();
   for (std::size_t n = 0; n < recs.size(); ++n) {
-    const cfd::FlowStepRecord& r = recs[n];
+    const fsi::FlowStepRecord& r = recs[n];
     const double t = (static_cast<double>(n + 1) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
     fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{},{:.6e},{:.6e},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
                    n + 1, t, static_cast<long>(n) >= f.spinup_steps() ? 1 : 0, r.inner_iterations,
-                   r.residual_evaluations, r.first_residual, r.final_residual, mgfv::to_string(static_cast<mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
+                   r.residual_evaluations, r.first_residual, r.final_residual, evtol::mgfv::to_string(static_cast<evtol::mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
                    r.load_change, r.loads.force_world_N.x(), r.loads.force_world_N.y(), r.loads.force_world_N.z(),
                    r.loads.torque_body_Nm.x(), r.loads.torque_body_Nm.y(), r.loads.torque_body_Nm.z(), r.footprint_m,
                    r.max_ground_wind_mps, n < wall.size() ? wall[n] : 0.0);
@@ -77,10 +77,10 @@ void write_flow_steps(const cfd::CoupledFlight& f, const std::vector<double>& wa
 
 // The steady footprint: the median once the aircraft has reached its target (the paper's
 // "steady at 12 m"), none before.
-std::optional<double> steady_footprint(const std::vector<cfd::CoupledRow>& rows, const flight::FlightSummary& s) {
+std::optional<double> steady_footprint(const std::vector<fsi::CoupledRow>& rows, const flight::FlightSummary& s) {
   if (!s.time_to_target_s) return std::nullopt;
   std::vector<double> v;
-  for (const cfd::CoupledRow& r : rows) {
+  for (const fsi::CoupledRow& r : rows) {
     if (r.released && r.sample.t_s >= *s.time_to_target_s) v.push_back(r.footprint_m);
   }
   if (v.empty()) return std::nullopt;
@@ -88,9 +88,9 @@ std::optional<double> steady_footprint(const std::vector<cfd::CoupledRow>& rows,
   return v[v.size() / 2];
 }
 
-double max_footprint(const std::vector<cfd::FlowStepRecord>& records) {
+double max_footprint(const std::vector<fsi::FlowStepRecord>& records) {
   double x = 0.0;
-  for (const cfd::FlowStepRecord& r : records) x = std::max(x, r.footprint_m);
+  for (const fsi::FlowStepRecord& r : records) x = std::max(x, r.footprint_m);
   return x;
 }
 
@@ -104,19 +104,19 @@ struct RunRecord {
 };
 
 // The simulated time this run solved the flow for, from its restart on.
-double flown_s(const cfd::CoupledFlight& f, const RunRecord& run) {
+double flown_s(const fsi::CoupledFlight& f, const RunRecord& run) {
   return static_cast<double>(f.steps_done() - run.restarted_from) * f.flow_dt_s();
 }
 
 // Wall seconds per simulated second of what this run solved; none for a restart to the
 // checkpoint's own end, which solves no step.
-std::optional<double> wall_per_simulated_s(const cfd::CoupledFlight& f, const RunRecord& run) {
+std::optional<double> wall_per_simulated_s(const fsi::CoupledFlight& f, const RunRecord& run) {
   const double flown = flown_s(f, run);
   if (!(flown > 0.0)) return std::nullopt;
   return run.wall_time_s / flown;
 }
 
-void write_cfd_summary(const std::string& name, const std::string& aero, const cfd::CoupledFlight& f,
+void write_cfd_summary(const std::string& name, const std::string& aero, const fsi::CoupledFlight& f,
                        const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
                        const std::filesystem::path& path) {
   JsonWriter j;
@@ -147,15 +147,15 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   // A step that the floor ends may have dropped little (or, starting below it, not at all): the
   // steps that tell how far the loop fell short are those that hit the cap.
   std::optional<double> worst_capped_drop;
-  for (const cfd::FlowStepRecord& r : f.records()) {
+  for (const fsi::FlowStepRecord& r : f.records()) {
     iterations += r.inner_iterations;
     evaluations += r.residual_evaluations;
     max_iterations = std::max(max_iterations, r.inner_iterations);
     worst_final = std::max(worst_final, r.final_residual);
-    floored += r.inner_stop == static_cast<int>(mgfv::InnerStop::absolute_floor) ? 1 : 0;
+    floored += r.inner_stop == static_cast<int>(evtol::mgfv::InnerStop::absolute_floor) ? 1 : 0;
     const double drop = r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0;
     worst_drop = std::max(worst_drop, drop);
-    if (r.inner_stop == static_cast<int>(mgfv::InnerStop::iteration_cap)) {
+    if (r.inner_stop == static_cast<int>(evtol::mgfv::InnerStop::iteration_cap)) {
       ++capped;
       worst_capped_drop = std::max(worst_capped_drop.value_or(0.0), drop);
     }
@@ -164,7 +164,7 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
   j.key("inner").begin_object();
   j.key("mean_iterations").value(static_cast<double>(iterations) / steps);
   j.key("max_iterations").value(max_iterations);
-  j.key("scheme").value(mgfv::to_string(f.settings().inner.scheme));
+  j.key("scheme").value(evtol::mgfv::to_string(f.settings().inner.scheme));
   j.key("mean_residual_evaluations").value(static_cast<double>(evaluations) / steps);
   j.key("steps_at_iteration_cap").value(capped);
   j.key("steps_at_absolute_floor").value(floored);
@@ -196,17 +196,17 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const c
 // domain) and the pictures of it.
 class FlowSeries {
  public:
-  FlowSeries(const cfd::CoupledFlight& f, bool drawing) : series_(f), drawing_(drawing) {}
-  void write(const OutputDir& out, const cfd::CoupledFlight& f) { series_.write(out, f); }
+  FlowSeries(const fsi::CoupledFlight& f, bool drawing) : series_(f), drawing_(drawing) {}
+  void write(const OutputDir& out, const fsi::CoupledFlight& f) { series_.write(out, f); }
   void finish(const OutputDir& out) const { series_.finish(out); }
   // The paper's Figs. 10-12 for the current state: figures/flow_<label>_iso.png (|u| = 10 m/s)
   // and figures/flow_<label>_slice.png (the speed through the front port pair's axis).
-  void pictures(const OutputDir& out, const cfd::CoupledFlight& f, const std::string& label) {
+  void pictures(const OutputDir& out, const fsi::CoupledFlight& f, const std::string& label) {
     if (!drawing_) return;
     const Eigen::Matrix3Xd x = series_.update(f);
     const double t = f.time_s();
     // The aircraft's walls at the pose, one list per wall tag, in one pass over the faces.
-    const mgfv::SolverTopology& topo = f.flow().grid().topology;
+    const evtol::mgfv::SolverTopology& topo = f.flow().grid().topology;
     std::vector<grid::TaggedTriangles> walls;
     std::vector<int> wall_of(f.flow().grid().tag_names.size(), -1);
     for (const std::int32_t tag : f.wall_tags()) {
@@ -223,7 +223,7 @@ class FlowSeries {
         tris.push_back({x.col(tri[0]), x.col(tri[1]), x.col(tri[2])});
       }
     }
-    const cfd::AircraftPose pose = f.pose();
+    const fsi::AircraftPose pose = f.pose();
     FlowPictureView view;
     view.aircraft_centre = pose.centre_of_mass_m;
     view.aircraft_size_m = f.layout().geometry.envelope_m.maxCoeff();
@@ -241,7 +241,7 @@ class FlowSeries {
   [[nodiscard]] int last_step() const { return series_.last_step(); }
 
  private:
-  cfd::FlightFlowSeries series_;
+  app::FlightFlowSeries series_;
   bool drawing_;
   int pictures_ = 0;
 };
@@ -254,7 +254,7 @@ class KillDuringCheckpoint {
   KillDuringCheckpoint() {
     if (const char* v = std::getenv("EVTOL_KILL_DURING_CHECKPOINT")) at_ = std::atol(v);
   }
-  cfd::WriteProgress hook() {
+  fsi::WriteProgress hook() {
     if (at_ <= 0 || ++written_ != at_) return {};
     return [](std::size_t, std::size_t) { std::raise(SIGKILL); };
   }
@@ -290,7 +290,7 @@ int run_fly_cfd(const FlyOptions& options) {
   flight::PreparedFlight prepared = [&] {
     try {
       return flight::prepare(m.flight);
-    } catch (const control::TuningError& e) {
+    } catch (const evtol::control::TuningError& e) {
       throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
     }
   }();
@@ -312,9 +312,9 @@ int run_fly_cfd(const FlyOptions& options) {
     build.progress = [](const std::string& line) { spdlog::debug("{}", line); };
     (void)grid::build_grid(layout, grid::preset_sizes(*preset), *mode, grid_dir, build);
   }
-  cfd::CoupledFlight f = [&] {
+  fsi::CoupledFlight f = [&] {
     try {
-      return cfd::CoupledFlight(m.flight, prepared, layout, cfd::aircraft_tree(grid_dir, layout), *mode,
+      return fsi::CoupledFlight(m.flight, prepared, layout, fsi::aircraft_tree(grid_dir, layout), *mode,
                                 m.cfd.settings);
     } catch (const std::invalid_argument& e) {
       throw CaseError(fmt::format("{}: {}", c.source(), e.what()));
@@ -325,29 +325,29 @@ int run_fly_cfd(const FlyOptions& options) {
                name, f.cells(), f.flow_dt_s(), f.intervals_per_block(), f.steps_per_block(), f.spinup_steps(),
                static_cast<double>(f.spinup_steps()) * f.flow_dt_s(), f.total_steps());
 
-  const cfd::RunInputs inputs = cfd::run_inputs(c.resolved(), f, prepared);
+  const fsi::RunInputs inputs = app::run_inputs(c.resolved(), f, prepared);
   const std::filesystem::path checkpoints =
       options.checkpoint_dir ? *options.checkpoint_dir
                              : std::filesystem::path(out.final_path().string() + ".checkpoints");
   if (options.restart) {
     std::filesystem::path file = *options.restart;
     if (std::filesystem::is_directory(file)) {
-      const auto latest = cfd::latest_checkpoint(file);
+      const auto latest = fsi::latest_checkpoint(file);
       if (!latest) throw CaseError(fmt::format("--restart {}: the folder holds no checkpoint", file.string()));
       file = *latest;
     }
-    cfd::Checkpoint cp;
+    fsi::Checkpoint cp;
     try {
-      cp = cfd::read_checkpoint(file);
-    } catch (const cfd::CheckpointError& e) {
+      cp = fsi::read_checkpoint(file);
+    } catch (const fsi::CheckpointError& e) {
       throw CaseError(fmt::format("--restart: {}", e.what()));
     }
-    cfd::check_restart_inputs(file, cp.inputs, inputs);
+    app::check_restart_inputs(file, cp.inputs, inputs);
     if (static_cast<long>(cp.records.size()) > f.total_steps()) {
       throw CaseError(fmt::format("--restart {}: {} steps, more than the run's {}", file.string(), cp.records.size(),
                                   f.total_steps()));
     }
-    for (const cfd::FlowStepRecord& r : cp.records) f.replay(r);
+    for (const fsi::FlowStepRecord& r : cp.records) f.replay(r);
     f.set_flow_state(cp.q);
     run.restarted_from = f.steps_done();
     run.last_checkpoint = file;
@@ -365,7 +365,7 @@ int run_fly_cfd(const FlyOptions& options) {
   try {
     while (f.steps_done() < f.total_steps()) {
       const auto t0 = Clock::now();
-      const cfd::FlowStepRecord& r = f.step();
+      const fsi::FlowStepRecord& r = f.step();
       wall.push_back(seconds_since(t0));
       const long n = f.steps_done();
       if (every > 0 && n % every == 0) series.write(out, f);
@@ -379,8 +379,8 @@ int run_fly_cfd(const FlyOptions& options) {
         pictures.yaw_done = true;
       }
       if (m.cfd.checkpoint_every > 0 && n % m.cfd.checkpoint_every == 0) {
-        const std::filesystem::path file = checkpoints / cfd::checkpoint_name(n);
-        cfd::write_checkpoint(file, cfd::Checkpoint{inputs, f.records(), f.flow_state()}, kill_point.hook());
+        const std::filesystem::path file = checkpoints / fsi::checkpoint_name(n);
+        fsi::write_checkpoint(file, fsi::Checkpoint{inputs, f.records(), f.flow_state()}, kill_point.hook());
         run.last_checkpoint = file;
       }
       if (seconds_since(last_print) > 2.0 || n == f.total_steps()) {
@@ -394,7 +394,7 @@ int run_fly_cfd(const FlyOptions& options) {
         printed = true;
       }
     }
-  } catch (const mgfv::FlowError& e) {
+  } catch (const evtol::mgfv::FlowError& e) {
     run.status = "diverged";
     // libmgfv speaks in solver units; say where that is in the grid and in metres too.
     const int domain = f.flow().grid().domain_of_cell(e.cell());
@@ -407,7 +407,7 @@ int run_fly_cfd(const FlyOptions& options) {
     // A checkpoint that cannot be written stops the run as it is; anything else that stops the
     // flight (a non-finite rigid state, a pose out of the middle domain's reach) is reported
     // with what was flown up to there.
-    if (dynamic_cast<const cfd::CheckpointError*>(&e) != nullptr) throw;
+    if (dynamic_cast<const fsi::CheckpointError*>(&e) != nullptr) throw;
     run.status = "failed";
     run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,
                               f.time_s(), e.what(),

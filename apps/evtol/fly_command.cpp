@@ -41,7 +41,7 @@ FlownCase load_case(const std::optional<std::filesystem::path>& path, const std:
   try {
     flight::PreparedFlight prepared = flight::prepare(input);
     return FlownCase{path ? path->stem().string() : "alt12", std::move(input), std::move(prepared), {}, {}, 0.0};
-  } catch (const control::TuningError& e) {
+  } catch (const evtol::control::TuningError& e) {
     throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
   }
 }
@@ -96,7 +96,7 @@ void fly_one(FlownCase& f) {
     }
     return true;
   };
-  f.history = flight::simulate(f.prepared.airframe, f.prepared.settings, aero, schedule, rigid::State{}, progress);
+  f.history = flight::simulate(f.prepared.airframe, f.prepared.settings, aero, schedule, evtol::rigid::State{}, progress);
   if (shown) fmt::print(stderr, "\n");
   f.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   f.summary = flight::summarize(f.history, {f.input.targets.max_climb_speed_mps, f.input.targets.yaw_rate_radps,
@@ -118,7 +118,7 @@ void write_history(const std::vector<flight::FlightSample>& history, double star
   const double clearance0 = start_clearance_m;
   for (std::size_t i = 0; i < history.size(); ++i) {
     const flight::FlightSample& r = history[i];
-    const rigid::EulerAngles a = rigid::euler_angles(r.state.orientation);
+    const evtol::rigid::EulerAngles a = evtol::rigid::euler_angles(r.state.orientation);
     const Eigen::Vector3d& w = r.state.angular_velocity;
     fmt::format_to(std::back_inserter(b), "{:.4f},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.6g},{:.9g},{:.6g},{:.6g},{:.6g}",
                    r.t_s, r.state.position.y(), r.state.velocity.y(), a.roll * kDeg, a.pitch * kDeg, a.yaw * kDeg,

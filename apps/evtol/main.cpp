@@ -43,7 +43,7 @@ void install_logger(bool verbose, bool quiet) {
   logger->set_pattern("%^[%l]%$ %v");
   logger->set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
   spdlog::set_default_logger(logger);
-  mgfv::set_logger(logger);
+  evtol::mgfv::set_logger(logger);
 }
 
 }  // namespace

@@ -15,13 +15,13 @@
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "flight_case_reader.hpp"
-#include "gmsh_mesh_reader.hpp"
+#include "io/gmsh_mesh_reader.hpp"
 #include "grid/aircraft_grid.hpp"
 #include "grid/blade_geometry.hpp"
 #include "grid/grid_layout.hpp"
 #include "grid/grid_metrics.hpp"
 #include "grid/grid_presets.hpp"
-#include "grid/surface_picture.hpp"
+#include "surface_picture.hpp"
 #include "json_writer.hpp"
 #include "output_dir.hpp"
 
@@ -168,18 +168,18 @@ int run_mesh(const MeshOptions& options) {
   for (int d = 0; d < grid::kDomainCount; ++d) {
     DomainResult& r = results[static_cast<std::size_t>(d)];
     r.file = build.domains[static_cast<std::size_t>(d)];
-    const mgfv::Mesh mesh = read_gmsh_mesh(r.file.file);
+    const evtol::mgfv::Mesh mesh = io::read_gmsh_mesh(r.file.file);
     try {
       r.metrics = grid::measure_mesh(mesh);
-    } catch (const mgfv::MeshError& e) {
+    } catch (const evtol::mgfv::MeshError& e) {
       throw std::runtime_error(fmt::format("{}: the mesh fails libmgfv's checks: {}", r.file.name, e.what()));
     }
-    for (mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
+    for (evtol::mgfv::Index t = 0; t < mesh.num_tags(); ++t) {
       const std::string& tag = mesh.tag_names()[static_cast<std::size_t>(t)];
       if (!is_wall(tag) || tag == "ground") continue;
       grid::TaggedTriangles w{tag, {}};
-      for (mgfv::Index f = mesh.tag_faces_begin(t); f < mesh.tag_faces_end(t); ++f) {
-        for (const mgfv::Triangle& tri : mesh.face_triangles(f)) {
+      for (evtol::mgfv::Index f = mesh.tag_faces_begin(t); f < mesh.tag_faces_end(t); ++f) {
+        for (const evtol::mgfv::Triangle& tri : mesh.face_triangles(f)) {
           w.triangles.push_back({mesh.nodes()[tri[0]], mesh.nodes()[tri[1]], mesh.nodes()[tri[2]]});
         }
       }

@@ -22,6 +22,9 @@ class OutputDir {
 
   [[nodiscard]] const std::filesystem::path& final_path() const { return final_; }
 
+  /// The folder being written (the hidden sibling until commit(), the final one after).
+  [[nodiscard]] const std::filesystem::path& folder() const { return committed_ ? final_ : partial_; }
+
  private:
   std::filesystem::path final_;
   std::filesystem::path partial_;

@@ -16,8 +16,8 @@
 
 #include "case_file.hpp"
 #include "case_layout.hpp"
-#include "cfd/coupled_flight.hpp"
-#include "cfd/propeller_test.hpp"
+#include "fsi/coupled_flight.hpp"
+#include "fsi/propeller_test.hpp"
 #include "commands.hpp"
 #include "display_check.hpp"
 #include "control/propeller_law.hpp"
@@ -43,7 +43,7 @@ constexpr double kPaperA = 4.26e-5, kPaperB = 1.89e-6;
 
 struct RunSummary {
   double ratio = 0.0;
-  cfd::SpeedResult result;
+  fsi::SpeedResult result;
   double figure_of_merit = 0.0;  // T^1.5 / (sqrt(2 rho A_disk) Q w): ideal over actual power
   double induced_mps = 0.0;      // momentum theory's sqrt(T / (2 rho A_disk))
 };
@@ -54,9 +54,9 @@ void write_steps_csv(const std::filesystem::path& path, const std::vector<RunSum
                  "run,target_omega_radps,step,t_s,omega_radps,revolutions,thrust_N,torque_Nm,inner_iterations,"
                  "first_residual,final_residual\n");
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const cfd::SpeedResult& r = runs[k].result;
+    const fsi::SpeedResult& r = runs[k].result;
     for (std::size_t n = 0; n < r.steps.size(); ++n) {
-      const cfd::PropellerStep& s = r.steps[n];
+      const fsi::PropellerStep& s = r.steps[n];
       fmt::format_to(std::back_inserter(b), "{},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{:.6e},{:.6e}\n", k,
                      r.omega_radps, n + 1, s.t_s, s.omega_radps, s.angle_rad / (2.0 * std::numbers::pi), s.thrust_N,
                      s.torque_Nm, s.inner_iterations, s.first_residual, s.final_residual);
@@ -72,10 +72,10 @@ void write_figure(const std::filesystem::path& path, const std::vector<RunSummar
   Panel thrust{"Blade thrust: the fit A w^2 uses the mean of the last revolutions", "revolutions", "thrust / w^2 [N s^2]", {}};
   Panel torque{"Blade torque (against the rotation)", "revolutions", "torque / w^2 [N m s^2]", {}};
   for (const RunSummary& run : runs) {
-    const cfd::SpeedResult& r = run.result;
+    const fsi::SpeedResult& r = run.result;
     Series t{fmt::format("{:.0f} rad/s", r.omega_radps), {}, {}, false}, q = t;
     const double w2 = r.omega_radps * r.omega_radps;
-    for (const cfd::PropellerStep& s : r.steps) {
+    for (const fsi::PropellerStep& s : r.steps) {
       const double rev = s.angle_rad / (2.0 * std::numbers::pi);
       t.x.push_back(rev);
       t.y.push_back(s.thrust_N / w2);
@@ -104,9 +104,9 @@ int run_propcal(const PropcalOptions& options) {
   const MeshCase m = read_mesh_case(c);
   const grid::GridLayout layout = case_layout(m, c.source());
   const PropcalRun& pc = m.propcal;
-  const double hover = control::hover_speed(m.flight.law, m.flight.mass_kg, m.flight.g);
-  const cfd::CfdSettings& cs = m.cfd.settings;
-  cfd::PropellerTestSettings ts;
+  const double hover = evtol::control::hover_speed(m.flight.law, m.flight.mass_kg, m.flight.g);
+  const fsi::CfdSettings& cs = m.cfd.settings;
+  fsi::PropellerTestSettings ts;
   ts.units = cs.units;
   ts.flow = cs.flow;
   ts.inner = cs.inner;
@@ -129,9 +129,9 @@ int run_propcal(const PropcalOptions& options) {
   const grid::PropellerGridBuild grid =
       grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, grid_dir, build_options);
   const Eigen::Vector3d axis = grid::spin_axis(1);
-  cfd::PropellerTest test = [&] {
+  fsi::PropellerTest test = [&] {
     try {
-      return cfd::PropellerTest(cfd::propeller_tree(grid_dir, cs.units.length_m, grid.prop.centre, grid.prop.axis),
+      return fsi::PropellerTest(fsi::propeller_tree(grid_dir, cs.units.length_m, grid.prop.centre, grid.prop.axis),
                                 grid.prop.centre, axis, ts);
     } catch (const std::invalid_argument& e) {
       throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
@@ -143,7 +143,7 @@ int run_propcal(const PropcalOptions& options) {
                test.cells(), grid.far_field_file.cells, grid.prop_file.cells, pc.speed_ratios.size(), steps,
                ts.rotor_turn_deg, ts.revolutions, ts.spinup_revolutions, ts.average_revolutions, hover);
 
-  std::vector<const mgfv::Mesh*> meshes{&test.flow().tree().domain(0).mesh, &test.flow().tree().domain(1).mesh};
+  std::vector<const evtol::mgfv::Mesh*> meshes{&test.flow().tree().domain(0).mesh, &test.flow().tree().domain(1).mesh};
   flow::VtkSeries series(meshes, {"farfield", "prop"});
   const double rho = cs.units.density_kgpm3;
   const double disk = std::numbers::pi * std::pow(layout.geometry.rotor.radius_m, 2);
@@ -155,7 +155,7 @@ int run_propcal(const PropcalOptions& options) {
     const int every = std::max(1, steps / 8);
     int done = 0;
     try {
-      run.result = test.run(omega, [&](const cfd::PropellerStep& s, int n, int total) {
+      run.result = test.run(omega, [&](const fsi::PropellerStep& s, int n, int total) {
         done = n;
         if (n % every == 0 || n == total) {
           spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
@@ -164,7 +164,7 @@ int run_propcal(const PropcalOptions& options) {
                        s.thrust_N, s.torque_Nm, s.inner_iterations);
         }
       });
-    } catch (const mgfv::FlowError& e) {
+    } catch (const evtol::mgfv::FlowError& e) {
       // libmgfv speaks in solver units; say where that is in the grid and in metres too.
       const int domain = test.flow().grid().domain_of_cell(e.cell());
       const Eigen::Vector3d x = test.flow().op().geometry().cell_centre.col(e.cell()) * cs.units.length_m;
@@ -173,19 +173,19 @@ int run_propcal(const PropcalOptions& options) {
           "(shorter steps, propcal.rotor_turn_deg, may help)",
           k + 1, omega, done + 1, steps, e.what(), test.flow().tree().domain(domain).name, x.x(), x.y(), x.z()));
     }
-    const cfd::SpeedResult& r = run.result;
+    const fsi::SpeedResult& r = run.result;
     if (r.thrust_N > 0.0 && r.torque_Nm > 0.0) {
       run.induced_mps = std::sqrt(r.thrust_N / (2.0 * rho * disk));
       run.figure_of_merit = std::pow(r.thrust_N, 1.5) / (std::sqrt(2.0 * rho * disk) * r.torque_Nm * r.omega_radps);
     }
-    series.write(out, static_cast<int>(k), r.steps.back().t_s, test.nodes(r.steps.back().angle_rad), cfd::to_si(test.state(), cs.units),
+    series.write(out.folder(), static_cast<int>(k), r.steps.back().t_s, test.nodes(r.steps.back().angle_rad), fsi::to_si(test.state(), cs.units),
                  cs.flow.gas);
     runs.push_back(std::move(run));
   }
-  series.write_index(out);
-  std::vector<cfd::SpeedResult> results;
+  series.write_index(out.folder());
+  std::vector<fsi::SpeedResult> results;
   for (const RunSummary& r : runs) results.push_back(r.result);
-  const cfd::PropellerLawFit fit = cfd::fit_propeller_law(results, cs.units);
+  const fsi::PropellerLawFit fit = fsi::fit_propeller_law(results, cs.units);
 
   write_steps_csv(out.file("propcal_steps.csv"), runs);
   if (display.drawing()) write_figure(out.file("propcal.png"), runs);
@@ -209,7 +209,7 @@ int run_propcal(const PropcalOptions& options) {
   j.key("spinup_revolutions").value(ts.spinup_revolutions).key("average_revolutions").value(ts.average_revolutions);
   j.key("runs").begin_array();
   for (const RunSummary& run : runs) {
-    const cfd::SpeedResult& r = run.result;
+    const fsi::SpeedResult& r = run.result;
     const double w2 = r.omega_radps * r.omega_radps;
     j.begin_object();
     j.key("speed_ratio").value(run.ratio).key("omega_radps").value(r.omega_radps);
@@ -255,7 +255,7 @@ int run_propcal(const PropcalOptions& options) {
   spdlog::info("{:>10} {:>10} {:>10} {:>12} {:>12} {:>8} {:>10}", "w [rad/s]", "T [N]", "Q [N m]", "T/w^2", "Q/w^2",
                "FM", "settled");
   for (const RunSummary& run : runs) {
-    const cfd::SpeedResult& r = run.result;
+    const fsi::SpeedResult& r = run.result;
     const double w2 = r.omega_radps * r.omega_radps;
     spdlog::info("{:>10.2f} {:>10.2f} {:>10.3f} {:>12.5g} {:>12.5g} {:>8.3f} {:>9.1f}%", r.omega_radps, r.thrust_N,
                  r.torque_Nm, r.thrust_N / w2, r.torque_Nm / w2, run.figure_of_merit, 100.0 * r.thrust_change);

@@ -28,22 +28,22 @@ namespace evtol::app {
 namespace {
 
 struct ChannelInfo {
-  control::Channel channel;
+  evtol::control::Channel channel;
   const char* name;    // handling name, also the case section
   const char* target;  // what it controls
   const char* unit;    // unit of the target
 };
 
 constexpr std::array<ChannelInfo, 4> channels{{
-    {control::Channel::throttle, "throttle", "climb rate", "m/s"},
-    {control::Channel::aileron, "aileron", "roll rate", "rad/s"},
-    {control::Channel::rudder, "rudder", "yaw rate", "rad/s"},
-    {control::Channel::elevator, "elevator", "pitch rate", "rad/s"},
+    {evtol::control::Channel::throttle, "throttle", "climb rate", "m/s"},
+    {evtol::control::Channel::aileron, "aileron", "roll rate", "rad/s"},
+    {evtol::control::Channel::rudder, "rudder", "yaw rate", "rad/s"},
+    {evtol::control::Channel::elevator, "elevator", "pitch rate", "rad/s"},
 }};
 
 
 
-void write_response(JsonWriter& j, const control::PdGains& g, const control::StepResponse& r) {
+void write_response(JsonWriter& j, const evtol::control::PdGains& g, const evtol::control::StepResponse& r) {
   j.key("kp").value(g.kp).key("kd").value(g.kd);
   j.key("rise_time_s").value(r.rise_time_s).key("overshoot_fraction").value(r.overshoot_fraction);
   j.key("settling_time_s").value(r.settling_time_s).key("peak_abs_handling_radps").value(r.peak_abs_handling);
@@ -51,18 +51,18 @@ void write_response(JsonWriter& j, const control::PdGains& g, const control::Ste
 }
 
 struct ChannelResult {
-  control::SisoPlant plant;
-  control::HandlingRange range;
-  control::TuneResult tuned;
-  control::PdGains paper;
-  control::StepResponse paper_response;
+  evtol::control::SisoPlant plant;
+  evtol::control::HandlingRange range;
+  evtol::control::TuneResult tuned;
+  evtol::control::PdGains paper;
+  evtol::control::StepResponse paper_response;
 };
 
 // The nonlinear 6-DOF response to the same step as the linear model's: the whole aircraft
 // flown by the controller with the tuned gains, only the one target stepped (the paper's Fig. 6).
 std::vector<double> six_dof_step(const flight::PreparedFlight& p, const flight::FlightCase& c, std::size_t channel,
                                  double step, double duration, std::vector<double>& t_out) {
-  control::RateTargets after{0.0, 0.0, 0.0, 0.0};
+  evtol::control::RateTargets after{0.0, 0.0, 0.0, 0.0};
   (channel == 0 ? after.climb_mps : after.yaw_radps) = step;
   flight::StepSchedule schedule(0.0, after);
   flight::FlightSettings settings = p.settings;
@@ -91,13 +91,13 @@ int run_tune(const CommandOptions& options) {
   const flight::PreparedFlight p = [&] {
     try {
       return flight::prepare(fc);
-    } catch (const control::TuningError& e) {
+    } catch (const evtol::control::TuningError& e) {
       throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
     }
   }();
   const double w0 = p.hover_omega_radps;
-  const control::SpeedLimits limits = p.limits;
-  const control::ChannelGains paper = control::paper_table5_gains();
+  const evtol::control::SpeedLimits limits = p.limits;
+  const evtol::control::ChannelGains paper = evtol::control::paper_table5_gains();
   const Eigen::Matrix3d& inertia = p.mass.model.inertia();
   spdlog::info("inertia diagonal (I_xx, I_yy, I_zz) = ({:.3f}, {:.3f}, {:.3f}) kg m^2, rotor inertia {:.4f} kg m^2",
                inertia(0, 0), inertia(1, 1), inertia(2, 2), p.mass.rotor_inertia_kgm2);
@@ -105,12 +105,12 @@ int run_tune(const CommandOptions& options) {
   std::array<ChannelResult, 4> results{};
   for (std::size_t i = 0; i < channels.size(); ++i) {
     ChannelResult& r = results[i];
-    r.plant = control::plant_of(p.plants, channels[i].channel);
+    r.plant = evtol::control::plant_of(p.plants, channels[i].channel);
     r.range = p.handling_ranges[i];
     r.tuned = *p.tuned[i];
-    const control::LoopSettings loop{fc.interval_s, fc.motor_lag_s, r.range.min, r.range.max};
-    r.paper = control::gains_of(paper, channels[i].channel);
-    r.paper_response = control::step_response(r.plant, r.paper, loop, fc.tune[i].step, r.tuned.response.t_s.back());
+    const evtol::control::LoopSettings loop{fc.interval_s, fc.motor_lag_s, r.range.min, r.range.max};
+    r.paper = evtol::control::gains_of(paper, channels[i].channel);
+    r.paper_response = evtol::control::step_response(r.plant, r.paper, loop, fc.tune[i].step, r.tuned.response.t_s.back());
   }
 
   OutputDir out(options.out_dir);

@@ -12,17 +12,17 @@
 
 int main() {
   // 12 x 12 x 12 cubes of six tetrahedra, nodes moved by up to 20 % of a cell: 10 368 cells.
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(12, 12, 12);
-  mgfv::jitter(mesh, 0.2, 7);
-  const mgfv::SolverTopology topo = mgfv::solver_topology(mesh);
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());  // the grid stands still
-  const std::vector<mgfv::BoundaryCondition> walls(mesh.num_tags(), {mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::EulerOperator op(topo, walls, mgfv::OperatorSettings{});
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(12, 12, 12);
+  evtol::mgfv::jitter(mesh, 0.2, 7);
+  const evtol::mgfv::SolverTopology topo = evtol::mgfv::solver_topology(mesh);
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());  // the grid stands still
+  const std::vector<evtol::mgfv::BoundaryCondition> walls(mesh.num_tags(), {evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::EulerOperator op(topo, walls, evtol::mgfv::OperatorSettings{});
 
   // Still air (rho = 1, p = 1/gamma: the speed of sound is 1) with a pulse of 20 % in pressure.
-  const mgfv::IdealGas gas;
-  const Eigen::Matrix3Xd centre = mgfv::step_geometry(topo, x, x).cell_centre;
-  mgfv::States q(5, topo.cells);
+  const evtol::mgfv::IdealGas gas;
+  const Eigen::Matrix3Xd centre = evtol::mgfv::step_geometry(topo, x, x).cell_centre;
+  evtol::mgfv::States q(5, topo.cells);
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const double r2 = (centre.col(c) - Eigen::Vector3d::Constant(0.5)).squaredNorm();
     q.col(c) = gas.conserved({1.0, Eigen::Vector3d::Zero(), (1.0 + 0.2 * std::exp(-r2 / 0.01)) / gas.gamma});
@@ -32,8 +32,8 @@ int main() {
     return Eigen::Matrix<double, 5, 1>(q * Eigen::Map<const Eigen::VectorXd>(volume.data(), q.cols()));
   };
 
-  mgfv::DualTimeSettings inner;
-  inner.scheme = mgfv::InnerScheme::lu_sgs;
+  evtol::mgfv::DualTimeSettings inner;
+  inner.scheme = evtol::mgfv::InnerScheme::lu_sgs;
   inner.cfl = 1000.0;
   inner.relative_drop = 1e-8;
   inner.max_iterations = 60;
@@ -43,7 +43,7 @@ int main() {
   double bound = 1e-13;  // round-off of the sums
   for (int step = 0; step < 10; ++step) {
     op.begin_step(x, x, dt, q);
-    const mgfv::InnerReport r = mgfv::solve_step(op, q, inner);
+    const evtol::mgfv::InnerReport r = evtol::mgfv::solve_step(op, q, inner);
     bound += Eigen::Map<const Eigen::VectorXd>(volume.data(), q.cols()).norm() * std::sqrt(5.0 * q.cols()) *
              r.final_residual;
     std::printf("step %2d: %2d iterations, residual %.2e -> %.2e\n", step + 1, r.iterations, r.first_residual,

@@ -20,38 +20,38 @@ namespace {
 const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
 const Eigen::Vector3d axis = Eigen::Vector3d::UnitY();  // star_shell: a cylinder in a box shares its axes
 
-sliding::DomainTree box_with_cylinder() {
-  const mgfv::StarShape box = mgfv::star_box(centre, Eigen::Vector3d::Ones());
-  const mgfv::StarShape cylinder = mgfv::star_cylinder(centre, axis, 0.5, 0.3);
+evtol::sliding::DomainTree box_with_cylinder() {
+  const evtol::mgfv::StarShape box = evtol::mgfv::star_box(centre, Eigen::Vector3d::Ones());
+  const evtol::mgfv::StarShape cylinder = evtol::mgfv::star_cylinder(centre, axis, 0.5, 0.3);
   const std::array<std::string, 6> far_field = {"far", "far", "far", "far", "far", "far"};
-  sliding::DomainTree tree;
+  evtol::sliding::DomainTree tree;
   // The box's hole and the cylinder's surface at different resolutions: no face matches.
-  tree.add_root("box", mgfv::star_shell(cylinder, box, {{10, 10, 8}, 4, 1.0}, "hole", far_field));
-  tree.add_child("cylinder", mgfv::star_ball(cylinder, {{7, 7, 5}, 3, 1.0}, "surface"), 0,
-                 sliding::DomainShape::cylinder, centre, axis, "surface", "hole");
+  tree.add_root("box", evtol::mgfv::star_shell(cylinder, box, {{10, 10, 8}, 4, 1.0}, "hole", far_field));
+  tree.add_child("cylinder", evtol::mgfv::star_ball(cylinder, {{7, 7, 5}, 3, 1.0}, "surface"), 0,
+                 evtol::sliding::DomainShape::cylinder, centre, axis, "surface", "hole");
   return tree;
 }
 
 // The root stands still; the cylinder has turned by `angle` about its axis.
-sliding::RelativeMotions turned(double angle) {
-  return {sliding::translation(Eigen::Vector3d::Zero()), sliding::rotation_about(centre, axis, angle)};
+evtol::sliding::RelativeMotions turned(double angle) {
+  return {evtol::sliding::translation(Eigen::Vector3d::Zero()), evtol::sliding::rotation_about(centre, axis, angle)};
 }
 
 }  // namespace
 
 int main() {
-  const mgfv::IdealGas gas;
-  const mgfv::Primitive wind{1.0, Eigen::Vector3d(0.3, 0.0, 0.1), 1.0 / gas.gamma};  // |u| / c = 0.32
-  sliding::TreeConditions conditions(2);
-  conditions[0]["far"] = mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, wind};
-  sliding::TreeFlow flow(box_with_cylinder(), conditions, mgfv::OperatorSettings{});
+  const evtol::mgfv::IdealGas gas;
+  const evtol::mgfv::Primitive wind{1.0, Eigen::Vector3d(0.3, 0.0, 0.1), 1.0 / gas.gamma};  // |u| / c = 0.32
+  evtol::sliding::TreeConditions conditions(2);
+  conditions[0]["far"] = evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, wind};
+  evtol::sliding::TreeFlow flow(box_with_cylinder(), conditions, evtol::mgfv::OperatorSettings{});
   const Eigen::Index cells = flow.grid().topology.cells;
   std::printf("%d domains, %ld cells\n", flow.tree().size(), static_cast<long>(cells));
 
-  mgfv::States q(5, cells);
+  evtol::mgfv::States q(5, cells);
   q.colwise() = gas.conserved(wind);
-  const mgfv::States q_wind = q;
-  mgfv::DualTimeSettings inner;  // a few Runge-Kutta iterations; a uniform flow gives R = 0 anyway
+  const evtol::mgfv::States q_wind = q;
+  evtol::mgfv::DualTimeSettings inner;  // a few Runge-Kutta iterations; a uniform flow gives R = 0 anyway
   inner.max_iterations = 3;
   inner.relative_drop = 0.0;
   inner.absolute_floor = 0.0;
@@ -59,9 +59,9 @@ int main() {
   double worst = 0.0;
   for (int step = 0; step < 10; ++step) {
     flow.begin_step(turned(step * step_angle), turned((step + 1) * step_angle), dt, q);
-    (void)mgfv::solve_step(flow.op(), q, inner);
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
     std::size_t sub_faces = 0;
-    for (const sliding::InterfaceReport& r : flow.reports()) sub_faces += static_cast<std::size_t>(r.sub_faces);
+    for (const evtol::sliding::InterfaceReport& r : flow.reports()) sub_faces += static_cast<std::size_t>(r.sub_faces);
     worst = std::max(worst, (q - q_wind).cwiseAbs().maxCoeff());
     std::printf("step %2d: turned %5.1f deg, %zu sub-faces, largest departure from the wind %.1e\n", step + 1,
                 (step + 1) * 6.0, sub_faces, (q - q_wind).cwiseAbs().maxCoeff());

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -101,4 +101,4 @@ HandlingRange handling_range(Channel channel, double hover_omega_radps, const Sp
   return HandlingRange{-room, room};
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -40,4 +40,4 @@ void Controller::reset() {
   pitch_.reset();
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -42,4 +42,4 @@ RateTargets FlightTargets::update(double altitude_m) {
                      yawing_ ? settings_.yaw_rate_radps : 0.0, 0.0};
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -59,4 +59,4 @@ void validate_layout(const Layout& layout) {
         "validate_layout: unequal numbers of clockwise and counter-clockwise rotors");
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -6,7 +6,7 @@
 #include "control/mixing.hpp"
 #include "control/propeller_wrench.hpp"
 
-namespace control {
+namespace evtol::control {
 
 ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
                             const AirframeLinearisation& airframe) {
@@ -44,4 +44,4 @@ ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
   return plants;
 }
 
-}  // namespace control
+}  // namespace evtol::control

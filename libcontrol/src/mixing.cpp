@@ -1,6 +1,6 @@
 #include "control/mixing.hpp"
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -24,4 +24,4 @@ MixingTable mixing_table(const Layout& layout) {
   return m;
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -1,6 +1,6 @@
 #include "control/paper_gains.hpp"
 
-namespace control {
+namespace evtol::control {
 
 ChannelGains paper_table5_gains() {
   return ChannelGains{
@@ -11,4 +11,4 @@ ChannelGains paper_table5_gains() {
   };
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 PdLaw::PdLaw(PdGains gains, double interval_s) : gains_(gains), interval_s_(interval_s) {
   if (!(std::isfinite(interval_s) && interval_s > 0.0))
@@ -19,4 +19,4 @@ double PdLaw::update(double error) {
   return gains_.kp * error + gains_.kd * derivative;
 }
 
-}  // namespace control
+}  // namespace evtol::control

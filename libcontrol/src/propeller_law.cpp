@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -30,4 +30,4 @@ double paper_eq14_torque_slope(const PropellerLaw& law, double mass_kg, double g
   return std::sqrt(law.torque_coeff * law.torque_coeff * mass_kg * g / (2.0 * law.thrust_coeff));
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -2,7 +2,7 @@
 
 #include <Eigen/Geometry>
 
-namespace control {
+namespace evtol::control {
 
 Wrench propeller_wrench(const Layout& layout, const PropellerLaw& law,
                         const PropellerSpeeds& omega_radps) {
@@ -42,4 +42,4 @@ Eigen::Matrix<double, 4, 8> wrench_effectiveness(const Layout& layout, const Pro
   return e;
 }
 
-}  // namespace control
+}  // namespace evtol::control

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -127,4 +127,4 @@ StepResponse step_response(const SisoPlant& plant, const PdGains& gains,
   return r;
 }
 
-}  // namespace control
+}  // namespace evtol::control

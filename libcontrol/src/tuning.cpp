@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-namespace control {
+namespace evtol::control {
 
 namespace {
 
@@ -194,4 +194,4 @@ TuneResult tune_pd(const SisoPlant& plant, const LoopSettings& settings,
   return TuneResult{best->gains, std::move(best->response)};
 }
 
-}  // namespace control
+}  // namespace evtol::control

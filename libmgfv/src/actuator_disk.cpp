@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
@@ -159,4 +159,4 @@ double DiskSources::power(std::size_t k, const States& q) const {
   return sum;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

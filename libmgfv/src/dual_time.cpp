@@ -7,7 +7,7 @@
 #include "mgfv/lu_sgs.hpp"
 #include "mgfv/newton_krylov.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 const char* to_string(InnerStop stop) {
   switch (stop) {
@@ -114,4 +114,4 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
   return report;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

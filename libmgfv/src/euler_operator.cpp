@@ -11,7 +11,7 @@
 
 #include "mgfv/flow_error.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
@@ -489,4 +489,4 @@ std::size_t EulerOperator::bytes() const {
          mat(psi_);
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -2,7 +2,7 @@
 
 #include <spdlog/sinks/null_sink.h>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 std::shared_ptr<spdlog::logger> silent_logger() {
@@ -22,4 +22,4 @@ void set_logger(std::shared_ptr<spdlog::logger> logger) {
   current() = logger ? std::move(logger) : silent_logger();
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

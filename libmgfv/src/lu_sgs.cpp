@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
@@ -128,4 +128,4 @@ std::size_t LuSgs::bytes() const {
          static_cast<std::size_t>(level_.size() + level_velocity_pressure_.size()) * sizeof(double);
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

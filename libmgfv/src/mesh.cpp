@@ -9,7 +9,7 @@
 
 #include "mgfv/log.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 constexpr std::array<CellShape, num_cell_types> shapes = {{
@@ -358,4 +358,4 @@ void tag_boundary_faces(Mesh& mesh, const BoundaryClassifier& name_of) {
   mesh.build_faces();
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

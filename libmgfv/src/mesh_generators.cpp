@@ -12,7 +12,7 @@
 
 #include "mgfv/log.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 void require_counts(Index nx, Index ny, Index nz, Index min_nx, std::string_view what) {
@@ -205,4 +205,4 @@ void jitter(Mesh& mesh, double amplitude_fraction, std::uint64_t seed) {
   logger().debug("jitter: amplitude {} of the shortest edge, seed {}", amplitude_fraction, seed);
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

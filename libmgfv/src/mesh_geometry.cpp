@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 void require_faces(const Mesh& mesh, const NodeCoords& x) {
@@ -182,4 +182,4 @@ double cell_volume_from_own_faces(const Mesh& mesh, const NodeCoords& x, Index c
   return v6 / 6.0;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -14,7 +14,7 @@
 #include "mgfv/log.hpp"
 #include "mgfv/mesh_geometry.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 namespace {
 
@@ -135,4 +135,4 @@ std::string describe(const MeshReport& r) {
       r.max_volume_cell, r.worst_closure, r.worst_closure_cell);
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 double dot(const States& a, const States& b) { return (a.array() * b.array()).sum(); }
@@ -91,4 +91,4 @@ KrylovReport newton_krylov_update(EulerOperator& op, const States& q, const Stat
   return report;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -8,7 +8,7 @@
 
 #include "mgfv/log.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 struct Graph {
@@ -167,4 +167,4 @@ CellRenumbering renumber_cells(Mesh& mesh) {
   return r;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

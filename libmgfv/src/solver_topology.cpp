@@ -3,7 +3,7 @@
 #include "mgfv/mesh.hpp"
 #include "mgfv/topology.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 SolverTopology solver_topology(const Mesh& mesh) {
   if (!mesh.faces_built()) throw std::invalid_argument("solver_topology: the mesh's faces are not built");
@@ -29,4 +29,4 @@ Eigen::Matrix3Xd node_positions(const NodeCoords& coords) {
   return x;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

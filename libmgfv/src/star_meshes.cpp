@@ -11,7 +11,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 using Eigen::Matrix3d;
@@ -615,4 +615,4 @@ Mesh star_shell(const StarShape& inner, const StarShape& outer, const StarGrid& 
   return mesh;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

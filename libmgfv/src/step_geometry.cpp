@@ -2,7 +2,7 @@
 
 #include "mgfv/space_time.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 namespace {
 
 // Volume of every cell at one level, by the divergence theorem over the face triangles, each
@@ -75,4 +75,4 @@ StepGeometry step_geometry(const SolverTopology& t, const NodePositions& x0, con
   return g;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -1,6 +1,6 @@
 #include "rigid/dynamics.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 Eigen::Vector3d angular_acceleration(const Model& model, const Eigen::Vector3d& omega_body,
                                      const Eigen::Vector3d& torque_body) {
@@ -27,4 +27,4 @@ StateDerivative derivative(const Model& model, const State& state, const Wrench&
   };
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

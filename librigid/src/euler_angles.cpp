@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace rigid {
+namespace evtol::rigid {
 
 // With R = R_y(ψ) R_z(θ) R_x(φ):
 //   R10 = sin θ,  R11 = cos θ cos φ,  R12 = −cos θ sin φ,
@@ -37,4 +37,4 @@ Eigen::Quaterniond from_euler_angles(const EulerAngles& angles) {
                             AngleAxisd(angles.roll, Vector3d::UnitX()));
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -6,7 +6,7 @@
 #include "rigid/dynamics.hpp"
 #include "rigid/so3.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 namespace {
 
 // The rates at one stage. The orientation's rate is kept as the body angular velocity: the
@@ -47,9 +47,9 @@ State stage_state(const State& s0, double ah, const StageRates& k, const Eigen::
 
 State step(const Model& model, const State& state, double t, double dt, const WrenchFunction& wrench) {
   if (!std::isfinite(t) || !std::isfinite(dt)) {
-    throw std::invalid_argument("rigid::step: time and time step must be finite");
+    throw std::invalid_argument("evtol::rigid::step: time and time step must be finite");
   }
-  if (!wrench) throw std::invalid_argument("rigid::step: empty wrench function");
+  if (!wrench) throw std::invalid_argument("evtol::rigid::step: empty wrench function");
   const double half = 0.5 * dt;
 
   // Classical RK4 tableau; the algebra offsets u_i play the role of the stage increments of
@@ -89,4 +89,4 @@ State step(const Model& model, const State& state, double dt, const Wrench& wren
   return step(model, state, 0.0, dt, [&wrench](double, const State&) { return wrench; });
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -1,6 +1,6 @@
 #include "rigid/invariants.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 double translational_kinetic_energy(const Model& model, const State& state) {
   return 0.5 * model.mass() * state.velocity.squaredNorm();
@@ -24,4 +24,4 @@ Eigen::Vector3d angular_momentum_about(const Model& model, const State& state, c
   return angular_momentum_world(model, state) + (state.position - point).cross(linear_momentum(model, state));
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

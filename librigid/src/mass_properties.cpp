@@ -6,7 +6,7 @@
 
 #include "rigid/surface_check.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 namespace {
 
 Eigen::Vector3d vertex(const Surface& s, int t, int k) { return s.vertices.row(s.triangles(t, k)).transpose(); }
@@ -52,7 +52,7 @@ VolumeIntegrals volume_integrals(const Surface& surface) {
 MassProperties mass_properties(const Surface& surface, double mass) {
   if (!std::isfinite(mass) || !(mass > 0.0)) {
     std::ostringstream out;
-    out << "rigid::mass_properties: mass must be finite and positive, got " << mass;
+    out << "evtol::rigid::mass_properties: mass must be finite and positive, got " << mass;
     throw std::invalid_argument(out.str());
   }
   const VolumeIntegrals vi = volume_integrals(surface);
@@ -66,4 +66,4 @@ Model model_from_surface(const Surface& surface, double mass) {
   return Model(mass, mass_properties(surface, mass).inertia);
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

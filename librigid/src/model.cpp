@@ -7,7 +7,7 @@
 
 #include "rigid/principal_axes.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 namespace {
 
 // Relative tolerances: loose enough for a tensor typed in or computed in double precision,
@@ -15,7 +15,7 @@ namespace {
 constexpr double symmetry_tolerance = 1e-10;
 constexpr double triangle_tolerance = 1e-10;
 
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("rigid::Model: " + what); }
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("evtol::rigid::Model: " + what); }
 
 std::string format_moments(const Eigen::Vector3d& m) {
   std::ostringstream out;
@@ -62,4 +62,4 @@ double validated_mass(double mass) {
 Model::Model(double mass, const Eigen::Matrix3d& inertia)
     : mass_(validated_mass(mass)), inertia_(validated_inertia(inertia)), inertia_llt_(inertia_) {}
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -2,7 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
-namespace rigid {
+namespace evtol::rigid {
 
 PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
   const Eigen::Matrix3d symmetric = 0.5 * (inertia + inertia.transpose());
@@ -14,4 +14,4 @@ PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia) {
   return result;
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace rigid {
+namespace evtol::rigid {
 
 Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& theta) {
   const double angle = theta.norm();
@@ -30,4 +30,4 @@ Eigen::Vector3d quaternion_log(const Eigen::Quaterniond& q) {
   return (angle / sin_half) * v;
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -2,12 +2,12 @@
 
 #include <stdexcept>
 
-namespace rigid {
+namespace evtol::rigid {
 
 Surface transformed(const Surface& surface, const Eigen::Matrix3d& linear, const Eigen::Vector3d& translation) {
   const double det = linear.determinant();
   if (!(det != 0.0) || !linear.allFinite() || !translation.allFinite()) {
-    throw std::invalid_argument("rigid::transformed: the linear map must be finite and invertible (det != 0)");
+    throw std::invalid_argument("evtol::rigid::transformed: the linear map must be finite and invertible (det != 0)");
   }
   Surface out;
   // Rows are points: x^T -> x^T A^T + t^T.
@@ -54,4 +54,4 @@ Surface merged(const std::vector<Surface>& parts) {
   return out;
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -6,7 +6,7 @@
 #include <tuple>
 #include <utility>
 
-namespace rigid {
+namespace evtol::rigid {
 
 SurfaceError::SurfaceError(Kind kind, const std::string& what, std::vector<int> vertices, std::vector<int> triangles)
     : std::invalid_argument("rigid surface: " + what),
@@ -156,10 +156,10 @@ double check_closed_surface(const Surface& surface) {
   if (volume < 0.0) {
     std::ostringstream out;
     out << "surface is oriented inward: its enclosed volume is negative (" << volume
-        << " m^3); reverse the vertex order of every triangle (rigid::flipped)";
+        << " m^3); reverse the vertex order of every triangle (evtol::rigid::flipped)";
     throw SurfaceError(Kind::inward, out.str(), {}, {});
   }
   return volume;
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

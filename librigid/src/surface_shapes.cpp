@@ -9,13 +9,13 @@
 #include <utility>
 #include <vector>
 
-namespace rigid {
+namespace evtol::rigid {
 namespace {
 
 void require_positive(const char* who, const char* what, double value) {
   if (!std::isfinite(value) || !(value > 0.0)) {
     std::ostringstream out;
-    out << "rigid::" << who << ": " << what << " must be finite and positive, got " << value;
+    out << "evtol::rigid::" << who << ": " << what << " must be finite and positive, got " << value;
     throw std::invalid_argument(out.str());
   }
 }
@@ -57,7 +57,7 @@ Surface icosphere(double radius, int subdivisions) {
   require_positive("icosphere", "radius", radius);
   if (subdivisions < 0 || subdivisions > 8) {
     std::ostringstream out;
-    out << "rigid::icosphere: subdivisions must be in [0, 8], got " << subdivisions;
+    out << "evtol::rigid::icosphere: subdivisions must be in [0, 8], got " << subdivisions;
     throw std::invalid_argument(out.str());
   }
   const double phi = std::numbers::phi;
@@ -109,7 +109,7 @@ Surface cylinder(double radius, double length, int segments) {
   require_positive("cylinder", "length", length);
   if (segments < 3) {
     std::ostringstream out;
-    out << "rigid::cylinder: segments must be at least 3, got " << segments;
+    out << "evtol::rigid::cylinder: segments must be at least 3, got " << segments;
     throw std::invalid_argument(out.str());
   }
   const int n = segments;
@@ -136,4 +136,4 @@ Surface cylinder(double radius, double length, int segments) {
   return from_lists(v, t);
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

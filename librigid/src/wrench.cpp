@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-namespace rigid {
+namespace evtol::rigid {
 
 Wrench Wrench::in_world(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
   return Wrench{force, torque, Frame::world};
@@ -37,8 +37,8 @@ Wrench to_body(const Wrench& wrench, const Eigen::Quaterniond& body_to_world) {
 Wrench operator+(const Wrench& a, const Wrench& b) {
   if (a.frame != b.frame) {
     throw std::invalid_argument(
-        "rigid::Wrench: cannot add a world-frame and a body-frame wrench without an "
-        "orientation (use rigid::add)");
+        "evtol::rigid::Wrench: cannot add a world-frame and a body-frame wrench without an "
+        "orientation (use evtol::rigid::add)");
   }
   return Wrench{a.force + b.force, a.torque + b.torque, a.frame};
 }
@@ -51,4 +51,4 @@ Wrench gravity(double mass, double g) {
   return Wrench{Eigen::Vector3d(0.0, -mass * g, 0.0), Eigen::Vector3d::Zero(), Frame::world};
 }
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace sliding {
+namespace evtol::sliding {
 
 std::int32_t CompositeGrid::global_tag(int domain, const std::string& tag) const {
   if (domain < 0 || domain >= static_cast<int>(tag_of.size())) return -1;
@@ -28,7 +28,7 @@ CompositeGrid composite_grid(const DomainTree& tree) {
   t.cell_face_offset.push_back(0);
   for (int k = 0; k < tree.size(); ++k) {
     const Domain& d = tree.domain(k);
-    const mgfv::SolverTopology local = mgfv::solver_topology(d.mesh);
+    const evtol::mgfv::SolverTopology local = evtol::mgfv::solver_topology(d.mesh);
     const std::int32_t c0 = t.cells, n0 = t.nodes, f0 = t.faces(), tri0 = static_cast<std::int32_t>(t.tris.size());
     const std::int32_t k0 = static_cast<std::int32_t>(t.cell_faces.size());
     std::vector<std::int32_t> tags;
@@ -65,12 +65,12 @@ Eigen::Matrix3Xd composite_nodes(const DomainTree& tree, const CompositeGrid& gr
   if (static_cast<int>(poses.size()) != tree.size()) throw std::invalid_argument("composite_nodes: one pose per domain");
   Eigen::Matrix3Xd x(3, grid.topology.nodes);
   for (int k = 0; k < tree.size(); ++k) {
-    const mgfv::NodeCoords& nodes = tree.domain(k).mesh.nodes();
+    const evtol::mgfv::NodeCoords& nodes = tree.domain(k).mesh.nodes();
     const RigidMotion& p = poses[static_cast<std::size_t>(k)];
     const std::int32_t n0 = grid.node_begin[static_cast<std::size_t>(k)];
-    for (mgfv::Index n = 0; n < nodes.size(); ++n) x.col(n0 + n) = p.apply(nodes[n]);
+    for (evtol::mgfv::Index n = 0; n < nodes.size(); ++n) x.col(n0 + n) = p.apply(nodes[n]);
   }
   return x;
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

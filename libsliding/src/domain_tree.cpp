@@ -5,13 +5,13 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-namespace sliding {
+namespace evtol::sliding {
 namespace {
 
-double size_of(const mgfv::Mesh& mesh) {
+double size_of(const evtol::mgfv::Mesh& mesh) {
   if (mesh.num_nodes() == 0) return 1.0;
   Eigen::Vector3d lo = mesh.nodes()[0], hi = lo;
-  for (mgfv::Index n = 1; n < mesh.num_nodes(); ++n) {
+  for (evtol::mgfv::Index n = 1; n < mesh.num_nodes(); ++n) {
     lo = lo.cwiseMin(mesh.nodes()[n]);
     hi = hi.cwiseMax(mesh.nodes()[n]);
   }
@@ -19,8 +19,8 @@ double size_of(const mgfv::Mesh& mesh) {
 }
 
 void require_tag(const Domain& d, const std::string& tag, const std::string& role) {
-  const mgfv::Index t = d.mesh.find_tag(tag);
-  if (tag.empty() || t == mgfv::no_tag) {
+  const evtol::mgfv::Index t = d.mesh.find_tag(tag);
+  if (tag.empty() || t == evtol::mgfv::no_tag) {
     throw TreeError(fmt::format("domain '{}': the {} tag '{}' is not a tag of its mesh", d.name, role, tag));
   }
   if (d.mesh.tag_faces_end(t) == d.mesh.tag_faces_begin(t)) {
@@ -46,7 +46,7 @@ int DomainTree::find(const std::string& name) const {
   return -1;
 }
 
-int DomainTree::add_root(std::string name, mgfv::Mesh mesh) {
+int DomainTree::add_root(std::string name, evtol::mgfv::Mesh mesh) {
   if (!domains_.empty()) throw TreeError(fmt::format("domain '{}': the tree has a root already", name));
   if (name.empty()) throw TreeError("the root domain needs a name");
   if (!mesh.faces_built()) mesh.build_faces();
@@ -57,7 +57,7 @@ int DomainTree::add_root(std::string name, mgfv::Mesh mesh) {
   return 0;
 }
 
-int DomainTree::add_child(std::string name, mgfv::Mesh mesh, int parent, DomainShape shape,
+int DomainTree::add_child(std::string name, evtol::mgfv::Mesh mesh, int parent, DomainShape shape,
                           const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, std::string tag_in_self,
                           std::string tag_in_parent) {
   if (name.empty()) throw TreeError("a child domain needs a name");
@@ -82,8 +82,8 @@ int DomainTree::add_child(std::string name, mgfv::Mesh mesh, int parent, DomainS
   d.interface_tag_in_parent = std::move(tag_in_parent);
   require_tag(d, d.interface_tag_in_self, "interface");
   const Domain& p = domains_[static_cast<std::size_t>(parent)];
-  const mgfv::Index t = p.mesh.find_tag(d.interface_tag_in_parent);
-  if (d.interface_tag_in_parent.empty() || t == mgfv::no_tag || p.mesh.tag_faces_end(t) == p.mesh.tag_faces_begin(t)) {
+  const evtol::mgfv::Index t = p.mesh.find_tag(d.interface_tag_in_parent);
+  if (d.interface_tag_in_parent.empty() || t == evtol::mgfv::no_tag || p.mesh.tag_faces_end(t) == p.mesh.tag_faces_begin(t)) {
     throw TreeError(fmt::format("domain '{}': its parent '{}' has no faces tagged '{}' for the interface", d.name,
                                 p.name, d.interface_tag_in_parent));
   }
@@ -152,4 +152,4 @@ std::vector<RigidMotion> world_poses(const DomainTree& tree, const RelativeMotio
   return poses;
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace sliding::detail {
+namespace evtol::sliding::detail {
 
 class FaceGroups {
  public:
@@ -32,4 +32,4 @@ class FaceGroups {
   std::vector<std::int32_t> root_;
 };
 
-}  // namespace sliding::detail
+}  // namespace evtol::sliding::detail

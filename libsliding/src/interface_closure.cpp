@@ -8,7 +8,7 @@
 
 #include "face_groups.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 namespace {
 
 // CHOLMOD's workspace for the lifetime of one solve.
@@ -173,4 +173,4 @@ ClosureError closure_error(const ClosureGraph& g, const Normals4& targets, const
   return e;
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

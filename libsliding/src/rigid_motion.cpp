@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-namespace sliding {
+namespace evtol::sliding {
 
 RigidMotion RigidMotion::inverse() const {
   const Eigen::Matrix3d rt = rotation.transpose();
@@ -21,11 +21,11 @@ RigidMotion translation(const Eigen::Vector3d& d) { return RigidMotion{Eigen::Ma
 RigidMotion rotation_about(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, double angle) {
   const double length = axis.norm();
   if (!(length > 0.0) || !std::isfinite(length)) {
-    throw std::invalid_argument("sliding::rotation_about: the rotation axis has zero or non-finite length");
+    throw std::invalid_argument("evtol::sliding::rotation_about: the rotation axis has zero or non-finite length");
   }
   const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis / length).toRotationMatrix();
   // T(c) Rot T(-c): x -> R (x - c) + c.
   return RigidMotion{r, centre - r * centre};
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -8,10 +8,10 @@
 #include "face_groups.hpp"
 #include "sliding/star_intersection.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 namespace {
 
-std::vector<std::int32_t> faces_with_tag(const mgfv::SolverTopology& t, std::int32_t tag, std::int32_t begin,
+std::vector<std::int32_t> faces_with_tag(const evtol::mgfv::SolverTopology& t, std::int32_t tag, std::int32_t begin,
                                          std::int32_t end) {
   std::vector<std::int32_t> faces;
   for (std::int32_t f = begin; f < end; ++f) {
@@ -30,7 +30,7 @@ struct SideTriangles {
   std::vector<double> half_area;   // |area| at t^{n+1/2}
 };
 
-SideTriangles side_triangles(const mgfv::SolverTopology& t, const std::vector<std::int32_t>& faces,
+SideTriangles side_triangles(const evtol::mgfv::SolverTopology& t, const std::vector<std::int32_t>& faces,
                              const Eigen::Matrix3Xd& x0, const Eigen::Matrix3Xd& x1, bool reverse) {
   SideTriangles s;
   std::int32_t count = 0;
@@ -46,7 +46,7 @@ SideTriangles side_triangles(const mgfv::SolverTopology& t, const std::vector<st
     for (std::int32_t j = t.tri_offset[f]; j < t.tri_offset[f + 1]; ++j, ++k) {
       auto tri = t.tris[j];
       if (reverse) std::swap(tri[1], tri[2]);
-      const mgfv::SpaceTimeArea st = mgfv::space_time_triangle(x0.col(tri[0]), x0.col(tri[1]), x0.col(tri[2]),
+      const evtol::mgfv::SpaceTimeArea st = evtol::mgfv::space_time_triangle(x0.col(tri[0]), x0.col(tri[1]), x0.col(tri[2]),
                                                                x1.col(tri[0]), x1.col(tri[1]), x1.col(tri[2]));
       s.tris.a.col(k) = 0.5 * (x0.col(tri[0]) + x1.col(tri[0]));
       s.tris.b.col(k) = 0.5 * (x0.col(tri[1]) + x1.col(tri[1]));
@@ -224,7 +224,7 @@ std::int32_t drop_slivers(SubFaces& pairs, double fraction, const std::vector<do
 }
 
 std::string unmatched(const char* side, const std::string& domain, const std::vector<std::int32_t>& faces,
-                      const std::vector<char>& matched, const mgfv::StepGeometry& g) {
+                      const std::vector<char>& matched, const evtol::mgfv::StepGeometry& g) {
   std::string list;
   int listed = 0, total = 0;
   for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -260,9 +260,9 @@ SlidingInterface::SlidingInterface(const DomainTree& tree, const CompositeGrid& 
   }
 }
 
-InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mgfv::StepGeometry& g,
+InterfaceReport SlidingInterface::couple(const evtol::mgfv::SolverTopology& t, const evtol::mgfv::StepGeometry& g,
                                          const Eigen::Matrix3Xd& x0, const Eigen::Matrix3Xd& x1,
-                                         const Eigen::Vector3d& centre, mgfv::CouplingFaces& out) const {
+                                         const Eigen::Vector3d& centre, evtol::mgfv::CouplingFaces& out) const {
   const SideTriangles a = side_triangles(t, faces_a_, x0, x1, false);
   const SideTriangles b = side_triangles(t, faces_b_, x0, x1, true);
 
@@ -370,4 +370,4 @@ InterfaceReport SlidingInterface::couple(const mgfv::SolverTopology& t, const mg
   return report;
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <fmt/format.h>
 
-namespace sliding {
+namespace evtol::sliding {
 namespace {
 
 using Point = Eigen::Vector2d;
@@ -369,4 +369,4 @@ void for_each_overlap(const StarTriangles& side_a, const StarTriangles& side_b, 
   intersect(side_a, side_b, centre, false, visit, [](const TriangleContact&) {});
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

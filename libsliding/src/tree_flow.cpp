@@ -5,19 +5,19 @@
 
 #include <fmt/format.h>
 
-namespace sliding {
+namespace evtol::sliding {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree, const CompositeGrid& grid,
+std::vector<evtol::mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree, const CompositeGrid& grid,
                                                           const TreeConditions& conditions) {
   if (static_cast<int>(conditions.size()) != tree.size()) {
     throw TreeError(fmt::format("{} sets of boundary conditions for a tree of {} domains", conditions.size(), tree.size()));
   }
-  std::vector<mgfv::BoundaryCondition> out(grid.tag_names.size());
+  std::vector<evtol::mgfv::BoundaryCondition> out(grid.tag_names.size());
   std::vector<char> is_interface(grid.tag_names.size(), 0);
   for (int k = 0; k < tree.size(); ++k) {
     const Domain& d = tree.domain(k);
@@ -40,7 +40,7 @@ std::vector<mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree
     for (const std::int32_t g : grid.tag_of[static_cast<std::size_t>(k)]) {
       const std::string& tag = grid.tag_local_names[g];
       if (is_interface[g]) {
-        out[g].kind = mgfv::BoundaryKind::interface;
+        out[g].kind = evtol::mgfv::BoundaryKind::interface;
       } else if (!given.contains(tag)) {
         throw TreeError(fmt::format("domain '{}': its tag '{}' has no boundary condition", d.name, tag));
       }
@@ -50,17 +50,17 @@ std::vector<mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree
 }
 
 // The interfaces' coupling faces one after the other, in one allocation.
-mgfv::CouplingFaces joined(const std::vector<mgfv::CouplingFaces>& parts) {
+evtol::mgfv::CouplingFaces joined(const std::vector<evtol::mgfv::CouplingFaces>& parts) {
   Eigen::Index total = 0;
-  for (const mgfv::CouplingFaces& p : parts) total += p.size();
-  mgfv::CouplingFaces all;
+  for (const evtol::mgfv::CouplingFaces& p : parts) total += p.size();
+  evtol::mgfv::CouplingFaces all;
   all.cell_a.reserve(static_cast<std::size_t>(total));
   all.cell_b.reserve(static_cast<std::size_t>(total));
   all.swept.reserve(static_cast<std::size_t>(total));
   all.mean_area.resize(3, total);
   all.centre.resize(3, total);
   Eigen::Index at = 0;
-  for (const mgfv::CouplingFaces& p : parts) {
+  for (const evtol::mgfv::CouplingFaces& p : parts) {
     all.cell_a.insert(all.cell_a.end(), p.cell_a.begin(), p.cell_a.end());
     all.cell_b.insert(all.cell_b.end(), p.cell_b.begin(), p.cell_b.end());
     all.swept.insert(all.swept.end(), p.swept.begin(), p.swept.end());
@@ -73,7 +73,7 @@ mgfv::CouplingFaces joined(const std::vector<mgfv::CouplingFaces>& parts) {
 
 }  // namespace
 
-TreeFlow::TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings,
+TreeFlow::TreeFlow(DomainTree tree, const TreeConditions& conditions, evtol::mgfv::OperatorSettings settings,
                    InterfaceSettings interfaces)
     : tree_(std::move(tree)),
       grid_(composite_grid(tree_)),
@@ -86,7 +86,7 @@ Eigen::Matrix3Xd TreeFlow::nodes(const RelativeMotions& motions) const {
 }
 
 void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMotions& new_motions, double dt,
-                          const mgfv::States& q_old) {
+                          const evtol::mgfv::States& q_old) {
   auto start = std::chrono::steady_clock::now();
   const std::vector<RigidMotion> p0 = world_poses(tree_, old_motions), p1 = world_poses(tree_, new_motions);
   const Eigen::Matrix3Xd x0 = composite_nodes(tree_, grid_, p0), x1 = composite_nodes(tree_, grid_, p1);
@@ -100,7 +100,7 @@ void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMoti
   // on the thread count. The first interface (in that order) that fails is reported, as a loop
   // in order would report it.
   const auto n = static_cast<std::int32_t>(interfaces_.size());
-  std::vector<mgfv::CouplingFaces> faces(interfaces_.size());
+  std::vector<evtol::mgfv::CouplingFaces> faces(interfaces_.size());
   std::vector<InterfaceReport> reports(interfaces_.size());
   std::vector<std::exception_ptr> failed(interfaces_.size());
 #pragma omp parallel for schedule(dynamic, 1)
@@ -119,9 +119,9 @@ void TreeFlow::begin_step(const RelativeMotions& old_motions, const RelativeMoti
     if (failed[i]) std::rethrow_exception(failed[i]);
     reports_.push_back(reports[i]);
   }
-  const mgfv::CouplingFaces coupling = joined(faces);
+  const evtol::mgfv::CouplingFaces coupling = joined(faces);
   op_.set_coupling_faces(coupling);
   times_.interfaces = seconds_since(start);
 }
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -1,8 +1,8 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
-evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp gmsh_mesh_reader_test.cpp
-                 vtu_mesh_reader_test.cpp vtk_series_test.cpp
-                 LIBS evtol_app_core Gmsh::Gmsh VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABELS unit)
+evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp restart_inputs_test.cpp
+                 LIBS evtol_app_core LABELS unit)
+target_compile_definitions(app_tests PRIVATE EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
 
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)

@@ -10,11 +10,11 @@ inline constexpr double kMass_kg = 400.0;
 inline constexpr double kG = 9.80665;
 inline constexpr double kHalfArm_m = 1.4;
 
-inline control::Layout layout() {
-  return control::coaxial_quad_layout(control::CoaxialLayoutParams{kHalfArm_m, kHalfArm_m, 0.5, 0.4});
+inline evtol::control::Layout layout() {
+  return evtol::control::coaxial_quad_layout(evtol::control::CoaxialLayoutParams{kHalfArm_m, kHalfArm_m, 0.5, 0.4});
 }
 
-inline control::PropellerLaw law() { return control::default_propeller_law(); }
+inline evtol::control::PropellerLaw law() { return evtol::control::default_propeller_law(); }
 
 // Uniform box: I = m (a^2 + b^2) / 12 over the two other side lengths (x 4 m, y 2 m, z 4 m).
 inline Eigen::Vector3d box_inertia() {
@@ -24,14 +24,14 @@ inline Eigen::Vector3d box_inertia() {
                          kMass_kg * (lx * lx + ly * ly) / 12.0);
 }
 
-inline control::AirframeLinearisation airframe(double rotor_inertia_kgm2 = 0.0) {
-  return control::AirframeLinearisation{kMass_kg, box_inertia(), kG, rotor_inertia_kgm2};
+inline evtol::control::AirframeLinearisation airframe(double rotor_inertia_kgm2 = 0.0) {
+  return evtol::control::AirframeLinearisation{kMass_kg, box_inertia(), kG, rotor_inertia_kgm2};
 }
 
-inline double hover_omega() { return control::hover_speed(law(), kMass_kg, kG); }
+inline double hover_omega() { return evtol::control::hover_speed(law(), kMass_kg, kG); }
 
-inline control::PropellerSpeeds uniform_speeds(double omega) {
-  control::PropellerSpeeds w{};
+inline evtol::control::PropellerSpeeds uniform_speeds(double omega) {
+  evtol::control::PropellerSpeeds w{};
   w.fill(omega);
   return w;
 }

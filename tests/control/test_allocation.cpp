@@ -7,7 +7,7 @@
 
 #include "sd03_fixture.hpp"
 
-using namespace control;
+using namespace evtol::control;
 
 namespace {
 

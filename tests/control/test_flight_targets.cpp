@@ -5,7 +5,7 @@
 
 #include <control/flight_targets.hpp>
 
-using namespace control;
+using namespace evtol::control;
 
 TEST_CASE("Eq. 6: v [km/h] = 15 (y_target - y) [m], capped at 15 km/h both ways",
           "[control][targets]") {

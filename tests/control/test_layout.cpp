@@ -5,7 +5,7 @@
 
 #include "sd03_fixture.hpp"
 
-using namespace control;
+using namespace evtol::control;
 
 TEST_CASE("coaxial_quad_layout places propellers 1-8 as docs/design.md numbers them", "[control][layout]") {
   const CoaxialLayoutParams params{1.4, 1.2, 0.5, 0.4};

@@ -3,7 +3,7 @@
 
 #include "sd03_fixture.hpp"
 
-using namespace control;
+using namespace evtol::control;
 
 TEST_CASE("linear_plants: 8 K_T/m, sum|z| K_T/Ixx, 8 K_A/Iyy, sum|x| K_T/Izz", "[control][plants]") {
   const double rotor_inertia = 0.6;

@@ -5,7 +5,7 @@
 
 #include "sd03_fixture.hpp"
 
-using namespace control;
+using namespace evtol::control;
 
 TEST_CASE("SI propeller coefficients are the paper's A, B scaled by rho L^4, rho L^5",
           "[control][propeller]") {

@@ -5,7 +5,7 @@
 
 #include <control/step_response.hpp>
 
-using namespace control;
+using namespace evtol::control;
 
 namespace {
 

@@ -45,8 +45,8 @@ AircraftGeometry with(const std::function<void(AircraftGeometry&)>& change) {
 TEST_CASE("the default aircraft validates and its surface is closed and outward", "[flight][geometry]") {
   const AircraftGeometry g;
   REQUIRE_NOTHROW(evtol::flight::validate(g));
-  const rigid::Surface surface = evtol::flight::aircraft_surface(g);
-  const double volume = rigid::check_closed_surface(surface);  // throws unless closed and outward
+  const evtol::rigid::Surface surface = evtol::flight::aircraft_surface(g);
+  const double volume = evtol::rigid::check_closed_surface(surface);  // throws unless closed and outward
   CHECK(volume > 0.0);
   CHECK(evtol::flight::mass_model(g, kMass).volume_m3 == Approx(volume).epsilon(1e-12));
 }
@@ -82,7 +82,7 @@ TEST_CASE("the fuselage converges to the smooth ellipsoid's inertia at second or
   std::vector<double> error;
   for (int level = 2; level <= 5; ++level) {
     g.resolution = level;
-    const rigid::MassProperties p = rigid::mass_properties(evtol::flight::fuselage_surface(g), kMass);
+    const evtol::rigid::MassProperties p = evtol::rigid::mass_properties(evtol::flight::fuselage_surface(g), kMass);
     error.push_back((p.inertia.diagonal() - exact).cwiseQuotient(exact).cwiseAbs().maxCoeff());
     const Eigen::Matrix3d off_diagonal = p.inertia - Eigen::Matrix3d(p.inertia.diagonal().asDiagonal());
     CHECK(off_diagonal.cwiseAbs().maxCoeff() <= 1e-12 * p.inertia.trace());
@@ -97,16 +97,16 @@ TEST_CASE("the fuselage converges to the smooth ellipsoid's inertia at second or
 TEST_CASE("the layout is the propeller table relative to the centre of mass", "[flight][geometry]") {
   const AircraftGeometry g;
   const auto m = evtol::flight::mass_model(g, kMass);
-  for (std::size_t i = 0; i < control::kPropellerTable.size(); ++i) {
-    const control::PropellerPlace& place = control::kPropellerTable[i];
-    const control::Propeller& p = m.layout.propellers[i];
+  for (std::size_t i = 0; i < evtol::control::kPropellerTable.size(); ++i) {
+    const evtol::control::PropellerPlace& place = evtol::control::kPropellerTable[i];
+    const evtol::control::Propeller& p = m.layout.propellers[i];
     const int number = static_cast<int>(i) + 1;
     CHECK(p.spin == place.spin);
-    CHECK((p.position_m.x() > 0.0) == (place.fore_aft == control::ForeAft::front));
-    CHECK((p.position_m.z() < 0.0) == (place.side == control::Side::port));
+    CHECK((p.position_m.x() > 0.0) == (place.fore_aft == evtol::control::ForeAft::front));
+    CHECK((p.position_m.z() < 0.0) == (place.side == evtol::control::Side::port));
     CHECK(std::abs(p.position_m.x()) == Approx(g.pair_half_x_m).epsilon(1e-12));
     CHECK(std::abs(p.position_m.z()) == Approx(g.pair_half_z_m).epsilon(1e-12));
-    const double half_gap = 0.5 * g.coaxial_spacing_m * (place.level == control::Level::upper ? 1.0 : -1.0);
+    const double half_gap = 0.5 * g.coaxial_spacing_m * (place.level == evtol::control::Level::upper ? 1.0 : -1.0);
     CHECK(p.position_m.y() + m.centre_of_mass_m.y() == Approx(g.pair_mid_y_m + half_gap).margin(1e-14));
     CHECK((p.position_m + m.centre_of_mass_m - evtol::flight::propeller_centre_m(g, number)).norm() <= 1e-15);
   }
@@ -143,7 +143,7 @@ TEST_CASE("the aircraft with its rotor disks fits the Table 1 envelope", "[fligh
   CHECK(m.extent_max_m.x() == Approx(g.pair_half_x_m + g.rotor.radius_m).epsilon(1e-15));
   CHECK(m.extent_min_m.z() == Approx(-g.pair_half_z_m - g.rotor.radius_m).epsilon(1e-15));
   // The lowest point of the surface model is the fuselage's bottom (the icosphere has a vertex at the pole).
-  const rigid::Surface surface = evtol::flight::aircraft_surface(g);
+  const evtol::rigid::Surface surface = evtol::flight::aircraft_surface(g);
   CHECK(m.bottom_below_centre_of_mass_m == Approx(m.centre_of_mass_m.y() - surface.vertices.col(1).minCoeff()));
   CHECK(m.bottom_below_centre_of_mass_m ==
         Approx(m.centre_of_mass_m.y() - g.fuselage.centre_y_m + g.fuselage.semi_axes_m.y()).epsilon(1e-14));

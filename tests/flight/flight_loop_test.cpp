@@ -15,8 +15,8 @@ using evtol::flight::FlightSettings;
 Airframe test_airframe() {
   Eigen::Matrix3d inertia;
   inertia << 700.0, 12.0, -8.0, 12.0, 1100.0, 20.0, -8.0, 20.0, 650.0;
-  const control::Layout layout = control::coaxial_quad_layout({1.2, 1.2, 0.25, 0.5});
-  return Airframe{rigid::Model(400.0, inertia), layout, 0.8, 9.80665};
+  const evtol::control::Layout layout = evtol::control::coaxial_quad_layout({1.2, 1.2, 0.25, 0.5});
+  return Airframe{evtol::rigid::Model(400.0, inertia), layout, 0.8, 9.80665};
 }
 
 FlightSettings test_settings(const Airframe& a, double lag) {
@@ -24,10 +24,10 @@ FlightSettings test_settings(const Airframe& a, double lag) {
   s.interval_s = 0.002;
   s.end_time_s = 3.0;
   s.motor_lag_s = lag;
-  const double w0 = control::hover_speed(control::default_propeller_law(), a.body.mass(), a.g);
-  const control::ChannelGains gains{{20.0, 0.0}, {60.0, 0.0}, {30.0, 0.0}, {60.0, 0.0}};
-  s.controller = control::ControllerSettings{gains, s.interval_s, w0, {0.3 * w0, 1.6 * w0},
-                                             control::mixing_table(a.layout)};
+  const double w0 = evtol::control::hover_speed(evtol::control::default_propeller_law(), a.body.mass(), a.g);
+  const evtol::control::ChannelGains gains{{20.0, 0.0}, {60.0, 0.0}, {30.0, 0.0}, {60.0, 0.0}};
+  s.controller = evtol::control::ControllerSettings{gains, s.interval_s, w0, {0.3 * w0, 1.6 * w0},
+                                             evtol::control::mixing_table(a.layout)};
   return s;
 }
 
@@ -37,8 +37,8 @@ class TorqueFreeThrust final : public evtol::flight::AerodynamicModel {
  public:
   explicit TorqueFreeThrust(double weight) : weight_(weight) {}
   std::string_view name() const override { return "test"; }
-  rigid::Wrench loads(double, const rigid::State&, const control::PropellerSpeeds&) const override {
-    return rigid::Wrench::in_world(Eigen::Vector3d(0.0, weight_, 0.0));
+  evtol::rigid::Wrench loads(double, const evtol::rigid::State&, const evtol::control::PropellerSpeeds&) const override {
+    return evtol::rigid::Wrench::in_world(Eigen::Vector3d(0.0, weight_, 0.0));
   }
 
  private:
@@ -47,7 +47,7 @@ class TorqueFreeThrust final : public evtol::flight::AerodynamicModel {
 
 // Angular momentum of body and rotors, in the world frame.
 Eigen::Vector3d total_momentum(const Airframe& a, const evtol::flight::FlightSample& r) {
-  const Eigen::Vector3d h = -control::rotor_acceleration_torque(a.layout, a.rotor_inertia_kgm2, r.omega_radps);
+  const Eigen::Vector3d h = -evtol::control::rotor_acceleration_torque(a.layout, a.rotor_inertia_kgm2, r.omega_radps);
   return r.state.orientation * (a.body.inertia() * r.state.angular_velocity + h);
 }
 
@@ -56,7 +56,7 @@ Eigen::Vector3d total_momentum(const Airframe& a, const evtol::flight::FlightSam
 TEST_CASE("hover with zero targets is an equilibrium of the propeller-law model", "[flight]") {
   const Airframe a = test_airframe();
   const FlightSettings s = test_settings(a, 0.0);
-  const evtol::flight::PropellerLawModel aero(a.layout, control::default_propeller_law());
+  const evtol::flight::PropellerLawModel aero(a.layout, evtol::control::default_propeller_law());
   evtol::flight::StepSchedule hold(0.0, {0.0, 0.0, 0.0, 0.0});
   const auto h = evtol::flight::simulate(a, s, aero, hold);
   REQUIRE(h.size() == 1501);

@@ -1,8 +1,8 @@
 # The eleven-domain grid of `evtol mesh`: its geometry and placement (unit, no meshing), the tiny
 # grid built in both forms and checked as libmgfv reads it (unit, about 20 s), the command line
 # with its refusals, and the paper preset against Table 2 (slow).
-evtol_catch_test(grid_layout_tests SOURCES grid_layout_test.cpp LIBS evtol_grid evtol_flight LABELS unit)
-evtol_catch_test(grid_mesh_tests SOURCES grid_mesh_test.cpp LIBS evtol_grid evtol_app_core LABELS unit)
+evtol_catch_test(grid_layout_tests SOURCES grid_layout_test.cpp LIBS evtol::grid evtol::flight LABELS unit)
+evtol_catch_test(grid_mesh_tests SOURCES grid_mesh_test.cpp LIBS evtol::grid evtol_app_core LABELS unit)
 target_compile_definitions(grid_mesh_tests PRIVATE EVTOL_GRID_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/meshes")
 
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)

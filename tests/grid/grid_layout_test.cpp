@@ -167,7 +167,7 @@ TEST_CASE("every blade is pitched so that its rotor's spin pushes the air down")
       CHECK(b.sections.back().span_m == Approx(r.radius_m));
     }
   }
-  // Clockwise rotors (2, 3, 5, 8) spin about -y, the others about +y (control::kPropellerTable).
+  // Clockwise rotors (2, 3, 5, 8) spin about -y, the others about +y (evtol::control::kPropellerTable).
   for (const int k : {2, 3, 5, 8}) CHECK(grid::spin_axis(k).y() == -1.0);
   for (const int k : {1, 4, 6, 7}) CHECK(grid::spin_axis(k).y() == 1.0);
 }
@@ -195,7 +195,7 @@ TEST_CASE("the size field asks for each feature's size at the feature and grows 
 
 TEST_CASE("the aircraft's surface model behind the mass properties is closed and outward") {
   // The same AircraftGeometry gives the grid's walls and librigid's surface.
-  const rigid::Surface surface = flight::aircraft_surface(flight::AircraftGeometry{});
-  const double volume = rigid::check_closed_surface(surface);
+  const evtol::rigid::Surface surface = flight::aircraft_surface(flight::AircraftGeometry{});
+  const double volume = evtol::rigid::check_closed_surface(surface);
   CHECK(volume > 0.0);
 }

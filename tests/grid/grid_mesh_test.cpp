@@ -17,7 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include "flight/aircraft_geometry.hpp"
-#include "gmsh_mesh_reader.hpp"
+#include "io/gmsh_mesh_reader.hpp"
 #include "grid/aircraft_grid.hpp"
 #include "grid/grid_layout.hpp"
 #include "grid/grid_metrics.hpp"
@@ -32,7 +32,7 @@ struct BuiltGrid {
   grid::GridLayout layout;
   grid::GridBuild build;
   double seconds = 0.0;
-  std::vector<mgfv::Mesh> meshes;  // read back from the files, domain order
+  std::vector<evtol::mgfv::Mesh> meshes;  // read back from the files, domain order
 };
 
 BuiltGrid build(grid::AeroMode mode) {
@@ -44,7 +44,7 @@ BuiltGrid build(grid::AeroMode mode) {
   const auto t0 = std::chrono::steady_clock::now();
   b.build = grid::build_grid(b.layout, grid::preset_sizes(grid::Preset::tiny), mode, dir);
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const grid::DomainFile& f : b.build.domains) b.meshes.push_back(app::read_gmsh_mesh(f.file));
+  for (const grid::DomainFile& f : b.build.domains) b.meshes.push_back(io::read_gmsh_mesh(f.file));
   return b;
 }
 
@@ -58,7 +58,7 @@ const BuiltGrid& grid_of(grid::AeroMode mode) {
   return disk;
 }
 
-std::set<std::string> tags_of(const mgfv::Mesh& m) { return {m.tag_names().begin(), m.tag_names().end()}; }
+std::set<std::string> tags_of(const evtol::mgfv::Mesh& m) { return {m.tag_names().begin(), m.tag_names().end()}; }
 
 // Signed distance from the shape of domain d (negative inside): sphere, cylinder, or the outer
 // domain's sphere cut by the ground.
@@ -77,13 +77,13 @@ double signed_distance(const grid::GridLayout& g, int d, const Eigen::Vector3d& 
 }
 
 // Volume enclosed by the faces of the given tags, their area vectors pointing out of the fluid.
-double enclosed_volume(const mgfv::Mesh& m, const std::vector<std::string>& tags) {
+double enclosed_volume(const evtol::mgfv::Mesh& m, const std::vector<std::string>& tags) {
   double v = 0.0;
   for (const std::string& tag : tags) {
-    const mgfv::Index t = m.find_tag(tag);
-    if (t == mgfv::no_tag) continue;
-    for (mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
-      for (const mgfv::Triangle& tri : m.face_triangles(f)) {
+    const evtol::mgfv::Index t = m.find_tag(tag);
+    if (t == evtol::mgfv::no_tag) continue;
+    for (evtol::mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
+      for (const evtol::mgfv::Triangle& tri : m.face_triangles(f)) {
         v += m.nodes()[tri[0]].dot(m.nodes()[tri[1]].cross(m.nodes()[tri[2]])) / 6.0;
       }
     }
@@ -94,7 +94,7 @@ double enclosed_volume(const mgfv::Mesh& m, const std::vector<std::string>& tags
 // The aircraft's walls of all domains as one surface, nodes welded by position (the domains were
 // meshed together, so both sides of a hub's crossing of a cap share their nodes' coordinates),
 // oriented out of the solid (libmgfv's boundary faces point out of the fluid, into the solid).
-rigid::Surface welded_walls(const BuiltGrid& b) {
+evtol::rigid::Surface welded_walls(const BuiltGrid& b) {
   std::map<std::array<long long, 3>, int> index;
   std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 3>> triangles;
@@ -105,18 +105,18 @@ rigid::Surface welded_walls(const BuiltGrid& b) {
     return it->second;
   };
   for (int d = grid::kBody; d < grid::kDomainCount; ++d) {
-    const mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
+    const evtol::mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
     for (const char* tag : {"fuselage", "arms", "hubs", "hub", "blades"}) {
-      const mgfv::Index t = m.find_tag(tag);
-      if (t == mgfv::no_tag) continue;
-      for (mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
-        for (const mgfv::Triangle& tri : m.face_triangles(f)) {
+      const evtol::mgfv::Index t = m.find_tag(tag);
+      if (t == evtol::mgfv::no_tag) continue;
+      for (evtol::mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
+        for (const evtol::mgfv::Triangle& tri : m.face_triangles(f)) {
           triangles.push_back({id(m.nodes()[tri[0]]), id(m.nodes()[tri[2]]), id(m.nodes()[tri[1]])});
         }
       }
     }
   }
-  rigid::Surface s;
+  evtol::rigid::Surface s;
   s.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t i = 0; i < points.size(); ++i) s.vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
   s.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
@@ -148,7 +148,7 @@ void passes_checks_with_tags(grid::AeroMode mode) {
   {
     const BuiltGrid& b = grid_of(mode);
     for (int d = 0; d < grid::kDomainCount; ++d) {
-      const mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
+      const evtol::mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
       INFO(grid::to_string(mode) << " " << grid::domain_name(d));
       grid::MeshMetrics metrics;
       REQUIRE_NOTHROW(metrics = grid::measure_mesh(m));  // positive volumes, closed cells, all faces tagged
@@ -199,9 +199,9 @@ void domains_nest(grid::AeroMode mode) {
     const grid::GridLayout& g = b.layout;
     for (int d = 0; d < grid::kDomainCount; ++d) {
       INFO(grid::to_string(mode) << " " << grid::domain_name(d));
-      const mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
+      const evtol::mgfv::Mesh& m = b.meshes[static_cast<std::size_t>(d)];
       double worst_inside = -1e300, worst_in_child = -1e300;
-      for (mgfv::Index n = 0; n < m.num_nodes(); ++n) {
+      for (evtol::mgfv::Index n = 0; n < m.num_nodes(); ++n) {
         const Eigen::Vector3d x = m.nodes()[n];
         worst_inside = std::max(worst_inside, signed_distance(g, d, x));
         // No node of a domain lies strictly inside another domain it does not contain: its
@@ -216,10 +216,10 @@ void domains_nest(grid::AeroMode mode) {
       CHECK(worst_in_child <= tol);
       // The child's interface lies on its shape (a surface its rotation maps onto itself).
       if (d != grid::kOuter) {
-        const mgfv::Index t = m.find_tag("interface_parent");
+        const evtol::mgfv::Index t = m.find_tag("interface_parent");
         double off = 0.0;
-        for (mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
-          for (const mgfv::Index n : m.face_nodes(f)) off = std::max(off, std::abs(signed_distance(g, d, m.nodes()[n])));
+        for (evtol::mgfv::Index f = m.tag_faces_begin(t); f < m.tag_faces_end(t); ++f) {
+          for (const evtol::mgfv::Index n : m.face_nodes(f)) off = std::max(off, std::abs(signed_distance(g, d, m.nodes()[n])));
         }
         CHECK(off <= tol);
       }
@@ -227,7 +227,7 @@ void domains_nest(grid::AeroMode mode) {
     // The volumes add up: the region inside the ground and far field is the eleven domains and
     // the aircraft's solid, each counted once.
     double fluid = 0.0;
-    for (const mgfv::Mesh& m : b.meshes) fluid += mgfv::check_mesh(m).total_volume;
+    for (const evtol::mgfv::Mesh& m : b.meshes) fluid += evtol::mgfv::check_mesh(m).total_volume;
     const double region = enclosed_volume(b.meshes[grid::kOuter], {"ground", "far_field"});
     double solid = 0.0;
     for (int d = grid::kBody; d < grid::kDomainCount; ++d) {
@@ -237,9 +237,9 @@ void domains_nest(grid::AeroMode mode) {
     // (the hubs' sections at the caps are no one's boundary), so together they enclose the solid.
     CHECK(fluid + solid == Approx(region).epsilon(1e-9));
     // The same inside the body sphere, where the solid is a larger part of the whole.
-    double inside_body = mgfv::check_mesh(b.meshes[grid::kBody]).total_volume + solid;
+    double inside_body = evtol::mgfv::check_mesh(b.meshes[grid::kBody]).total_volume + solid;
     for (int d = grid::kFirstProp; d < grid::kDomainCount; ++d) {
-      inside_body += mgfv::check_mesh(b.meshes[static_cast<std::size_t>(d)]).total_volume;
+      inside_body += evtol::mgfv::check_mesh(b.meshes[static_cast<std::size_t>(d)]).total_volume;
     }
     CHECK(inside_body == Approx(enclosed_volume(b.meshes[grid::kBody], {"interface_parent"})).epsilon(1e-9));
   }
@@ -249,9 +249,9 @@ void walls_closed(grid::AeroMode mode) {
   {
     const BuiltGrid& b = grid_of(mode);
     INFO(grid::to_string(mode));
-    const rigid::Surface walls = welded_walls(b);
+    const evtol::rigid::Surface walls = welded_walls(b);
     double volume = 0.0;
-    REQUIRE_NOTHROW(volume = rigid::check_closed_surface(walls));
+    REQUIRE_NOTHROW(volume = evtol::rigid::check_closed_surface(walls));
     // Flat triangles on curved walls cut a little off the solid: the tiny grid's 0.35 m cells on a
     // fuselage whose radius of curvature falls to 0.17 m at its nose lose about 5 %.
     CHECK(volume == Approx(b.build.aircraft_volume_m3).epsilon(0.08));

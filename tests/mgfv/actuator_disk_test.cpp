@@ -28,16 +28,16 @@ struct Cells {
 };
 
 Cells irregular_cells() {
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(12, 12, 12, Vector3d(2.0, 2.0, 2.0), Vector3d(-1.0, -1.0, -1.0));
-  mgfv::jitter(mesh, 0.25, 5);
-  const auto topo = mgfv::solver_topology(mesh);
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  const mgfv::StepGeometry g = mgfv::step_geometry(topo, x, x);
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(12, 12, 12, Vector3d(2.0, 2.0, 2.0), Vector3d(-1.0, -1.0, -1.0));
+  evtol::mgfv::jitter(mesh, 0.25, 5);
+  const auto topo = evtol::mgfv::solver_topology(mesh);
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  const evtol::mgfv::StepGeometry g = evtol::mgfv::step_geometry(topo, x, x);
   return {g.cell_centre, g.volume_half};
 }
 
-mgfv::ActuatorDisk tilted_disk(mgfv::DiskLoading loading) {
-  mgfv::ActuatorDisk d;
+evtol::mgfv::ActuatorDisk tilted_disk(evtol::mgfv::DiskLoading loading) {
+  evtol::mgfv::ActuatorDisk d;
   d.name = "rotor-3";
   d.centre = Vector3d(0.05, -0.1, 0.08);
   d.axis = Vector3d(0.3, 1.0, -0.4);  // not normalised on purpose
@@ -50,10 +50,10 @@ mgfv::ActuatorDisk tilted_disk(mgfv::DiskLoading loading) {
 }
 
 // A state with a random velocity field and density, pressure irrelevant here.
-mgfv::States random_state(Eigen::Index n, std::uint32_t seed) {
+evtol::mgfv::States random_state(Eigen::Index n, std::uint32_t seed) {
   std::mt19937 rng(seed);
   const auto uniform = [&rng](double a, double b) { return a + (b - a) * (static_cast<double>(rng()) / 4294967296.0); };
-  mgfv::States q(5, n);
+  evtol::mgfv::States q(5, n);
   for (Eigen::Index c = 0; c < n; ++c) {
     const double rho = uniform(0.8, 1.2);
     const Vector3d u(uniform(-0.3, 0.3), uniform(-0.3, 0.3), uniform(-0.3, 0.3));
@@ -67,7 +67,7 @@ struct Totals {
   Vector3d moment = Vector3d::Zero();  // about the disk's centre
 };
 
-Totals totals(const mgfv::States& s, const Cells& cells, const Vector3d& centre) {
+Totals totals(const evtol::mgfv::States& s, const Cells& cells, const Vector3d& centre) {
   Totals t;
   for (Eigen::Index c = 0; c < s.cols(); ++c) {
     const Vector3d f = cells.volume[static_cast<std::size_t>(c)] * s.block<3, 1>(1, c);
@@ -82,14 +82,14 @@ Totals totals(const mgfv::States& s, const Cells& cells, const Vector3d& centre)
 TEST_CASE("actuator disk on jittered tetrahedra, tilted axis: total force -T axis and torque Q to round-off",
           "[mgfv][disk]") {
   const Cells cells = irregular_cells();
-  for (const auto loading : {mgfv::DiskLoading::uniform, mgfv::DiskLoading::linear}) {
-    const mgfv::ActuatorDisk d = tilted_disk(loading);
-    const mgfv::DiskSources disks(std::span(&d, 1), cells.centre, cells.volume);
+  for (const auto loading : {evtol::mgfv::DiskLoading::uniform, evtol::mgfv::DiskLoading::linear}) {
+    const evtol::mgfv::ActuatorDisk d = tilted_disk(loading);
+    const evtol::mgfv::DiskSources disks(std::span(&d, 1), cells.centre, cells.volume);
     const Vector3d axis = d.axis.normalized();
-    const mgfv::States q = random_state(cells.centre.cols(), 3);
-    const mgfv::States s = disks.sources(q);
+    const evtol::mgfv::States q = random_state(cells.centre.cols(), 3);
+    const evtol::mgfv::States s = disks.sources(q);
     const Totals t = totals(s, cells, d.centre);
-    INFO("loading " << (loading == mgfv::DiskLoading::uniform ? "uniform" : "linear") << ", "
+    INFO("loading " << (loading == evtol::mgfv::DiskLoading::uniform ? "uniform" : "linear") << ", "
                     << disks.disk_cells(0).size() << " cells");
     CHECK(disks.disk_cells(0).size() > 100);
     CHECK((t.force + d.thrust * axis).norm() <= 1e-14 * d.thrust);
@@ -107,7 +107,7 @@ TEST_CASE("actuator disk on jittered tetrahedra, tilted axis: total force -T axi
       const bool in = std::abs(a) <= 0.5 * d.thickness && r <= d.radius;
       if (in) {
         ++inside;
-        vphi += cells.volume[static_cast<std::size_t>(c)] * (loading == mgfv::DiskLoading::uniform ? 1.0 : r / d.radius);
+        vphi += cells.volume[static_cast<std::size_t>(c)] * (loading == evtol::mgfv::DiskLoading::uniform ? 1.0 : r / d.radius);
       } else {
         REQUIRE(s.col(c).cwiseAbs().maxCoeff() == 0.0);
       }
@@ -117,7 +117,7 @@ TEST_CASE("actuator disk on jittered tetrahedra, tilted axis: total force -T axi
       const Vector3d x = cells.centre.col(c) - d.centre;
       const double a = x.dot(axis), r = (x - a * axis).norm();
       if (std::abs(a) > 0.5 * d.thickness || r > d.radius) continue;
-      const double phi = loading == mgfv::DiskLoading::uniform ? 1.0 : r / d.radius;
+      const double phi = loading == evtol::mgfv::DiskLoading::uniform ? 1.0 : r / d.radius;
       REQUIRE(s.block<3, 1>(1, c).dot(axis) == Approx(-d.thrust * phi / vphi).epsilon(1e-12).margin(1e-15));
     }
   }
@@ -125,10 +125,10 @@ TEST_CASE("actuator disk on jittered tetrahedra, tilted axis: total force -T axi
 
 TEST_CASE("actuator disk: energy source f . u; induced velocity and power of a uniform stream", "[mgfv][disk]") {
   const Cells cells = irregular_cells();
-  const mgfv::ActuatorDisk d = tilted_disk(mgfv::DiskLoading::uniform);
-  const mgfv::DiskSources disks(std::span(&d, 1), cells.centre, cells.volume);
-  const mgfv::States q = random_state(cells.centre.cols(), 11);
-  const mgfv::States s = disks.sources(q);
+  const evtol::mgfv::ActuatorDisk d = tilted_disk(evtol::mgfv::DiskLoading::uniform);
+  const evtol::mgfv::DiskSources disks(std::span(&d, 1), cells.centre, cells.volume);
+  const evtol::mgfv::States q = random_state(cells.centre.cols(), 11);
+  const evtol::mgfv::States s = disks.sources(q);
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Vector3d u = q.block<3, 1>(1, c) / q(0, c);
     REQUIRE(s(4, c) == Approx(s.block<3, 1>(1, c).dot(u)).margin(1e-15));
@@ -139,7 +139,7 @@ TEST_CASE("actuator disk: energy source f . u; induced velocity and power of a u
   const Vector3d axis = d.axis.normalized();
   const Vector3d cross = axis.cross(Vector3d::UnitX()).normalized();
   const double v = 0.07;
-  mgfv::States uniform(5, q.cols());
+  evtol::mgfv::States uniform(5, q.cols());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Vector3d u = -v * axis + 0.05 * cross;
     uniform.col(c) << 1.1, 1.1 * u, 2.0;
@@ -147,24 +147,24 @@ TEST_CASE("actuator disk: energy source f . u; induced velocity and power of a u
   CHECK(disks.mean_induced_velocity(0, uniform) == Approx(v).epsilon(1e-13));
   CHECK(disks.power(0, uniform) == Approx(d.thrust * v).epsilon(1e-12));
   double energy = 0.0;
-  const mgfv::States su = disks.sources(uniform);
+  const evtol::mgfv::States su = disks.sources(uniform);
   for (Eigen::Index c = 0; c < q.cols(); ++c) energy += cells.volume[static_cast<std::size_t>(c)] * su(4, c);
   CHECK(energy == Approx(d.thrust * v).epsilon(1e-12));
 }
 
 TEST_CASE("actuator disk moves with the grid: same cells, forces turned with it", "[mgfv][disk]") {
   const Cells cells = irregular_cells();
-  const mgfv::ActuatorDisk d = tilted_disk(mgfv::DiskLoading::linear);
-  const mgfv::DiskSources before(std::span(&d, 1), cells.centre, cells.volume);
+  const evtol::mgfv::ActuatorDisk d = tilted_disk(evtol::mgfv::DiskLoading::linear);
+  const evtol::mgfv::DiskSources before(std::span(&d, 1), cells.centre, cells.volume);
   // A rigid motion of the cells and the disk together: the aircraft climbing and turning.
   const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.8, Vector3d(0.2, 1.0, 0.5).normalized()).toRotationMatrix();
   const Vector3d shift(0.4, 2.5, -0.3);
   Cells moved = cells;
   for (Eigen::Index c = 0; c < cells.centre.cols(); ++c) moved.centre.col(c) = rot * cells.centre.col(c) + shift;
-  mgfv::ActuatorDisk dm = d;
+  evtol::mgfv::ActuatorDisk dm = d;
   dm.centre = rot * d.centre + shift;
   dm.axis = rot * d.axis;
-  const mgfv::DiskSources after(std::span(&dm, 1), moved.centre, moved.volume);
+  const evtol::mgfv::DiskSources after(std::span(&dm, 1), moved.centre, moved.volume);
   // Cells near the cylinder's surface could flip under round-off; none of this mesh does.
   REQUIRE(after.disk_cells(0) == before.disk_cells(0));
   const Eigen::Matrix3Xd turned = rot * before.force_density(0);
@@ -173,22 +173,22 @@ TEST_CASE("actuator disk moves with the grid: same cells, forces turned with it"
 
 TEST_CASE("actuator disks: several add up, overlapping or not", "[mgfv][disk]") {
   const Cells cells = irregular_cells();
-  mgfv::ActuatorDisk a = tilted_disk(mgfv::DiskLoading::uniform);
-  mgfv::ActuatorDisk b = a;
+  evtol::mgfv::ActuatorDisk a = tilted_disk(evtol::mgfv::DiskLoading::uniform);
+  evtol::mgfv::ActuatorDisk b = a;
   b.name = "rotor-4";
   b.centre += 0.1 * a.axis.normalized();  // a coaxial partner, overlapping a's layer
   b.torque = -a.torque;                   // counter-rotating
-  b.loading = mgfv::DiskLoading::linear;
-  mgfv::ActuatorDisk c = a;
+  b.loading = evtol::mgfv::DiskLoading::linear;
+  evtol::mgfv::ActuatorDisk c = a;
   c.name = "rotor-5";
   c.centre = Vector3d(0.5, 0.6, -0.5);
   c.axis = Vector3d(1.0, 0.0, 0.0);
   c.radius = 0.3;
-  const std::vector<mgfv::ActuatorDisk> all = {a, b, c};
-  const mgfv::States q = random_state(cells.centre.cols(), 17);
-  const mgfv::States together = mgfv::DiskSources(all, cells.centre, cells.volume).sources(q);
-  mgfv::States apart = mgfv::States::Zero(5, q.cols());
-  for (const auto& d : all) mgfv::DiskSources(std::span(&d, 1), cells.centre, cells.volume).add_to(q, apart);
+  const std::vector<evtol::mgfv::ActuatorDisk> all = {a, b, c};
+  const evtol::mgfv::States q = random_state(cells.centre.cols(), 17);
+  const evtol::mgfv::States together = evtol::mgfv::DiskSources(all, cells.centre, cells.volume).sources(q);
+  evtol::mgfv::States apart = evtol::mgfv::States::Zero(5, q.cols());
+  for (const auto& d : all) evtol::mgfv::DiskSources(std::span(&d, 1), cells.centre, cells.volume).add_to(q, apart);
   CHECK((together - apart).cwiseAbs().maxCoeff() <= 1e-15);
   const Totals t = totals(together, cells, a.centre);
   CHECK((t.force + a.thrust * a.axis.normalized() + b.thrust * b.axis.normalized() + c.thrust * c.axis).norm() <= 1e-14);
@@ -196,15 +196,15 @@ TEST_CASE("actuator disks: several add up, overlapping or not", "[mgfv][disk]") 
 
 TEST_CASE("actuator disks refused by name: bad values, too few cells, mismatched arrays", "[mgfv][disk]") {
   const Cells cells = irregular_cells();
-  const auto refuse = [&](mgfv::ActuatorDisk d, const char* what) {
+  const auto refuse = [&](evtol::mgfv::ActuatorDisk d, const char* what) {
     d.name = "rotor-7";
     INFO(what);
-    CHECK_THROWS_WITH(mgfv::DiskSources(std::span(&d, 1), cells.centre, cells.volume),
+    CHECK_THROWS_WITH(evtol::mgfv::DiskSources(std::span(&d, 1), cells.centre, cells.volume),
                       Contains("'rotor-7'") && Contains(what));
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  mgfv::ActuatorDisk d = tilted_disk(mgfv::DiskLoading::uniform);
-  mgfv::ActuatorDisk bad = d;
+  evtol::mgfv::ActuatorDisk d = tilted_disk(evtol::mgfv::DiskLoading::uniform);
+  evtol::mgfv::ActuatorDisk bad = d;
   bad.axis = Vector3d::Zero();
   refuse(bad, "axis");
   bad = d;
@@ -233,10 +233,10 @@ TEST_CASE("actuator disks refused by name: bad values, too few cells, mismatched
   bad.thickness = 0.05;
   refuse(bad, "needs at least");
 
-  CHECK_THROWS_AS(mgfv::DiskSources(std::span(&d, 1), cells.centre, std::vector<double>(3, 1.0)),
+  CHECK_THROWS_AS(evtol::mgfv::DiskSources(std::span(&d, 1), cells.centre, std::vector<double>(3, 1.0)),
                   std::invalid_argument);
-  const mgfv::DiskSources ok(std::span(&d, 1), cells.centre, cells.volume);
-  mgfv::States s = mgfv::States::Zero(5, 10);
+  const evtol::mgfv::DiskSources ok(std::span(&d, 1), cells.centre, cells.volume);
+  evtol::mgfv::States s = evtol::mgfv::States::Zero(5, 10);
   CHECK_THROWS_AS(ok.add_to(random_state(cells.centre.cols(), 1), s), std::invalid_argument);
   CHECK_THROWS_AS(ok.sources(random_state(10, 1)), std::invalid_argument);
 }

@@ -67,7 +67,7 @@ std::vector<double> stretched(double h, double core_lo, double core_hi, double l
 }
 
 struct Box {
-  mgfv::Mesh mesh;
+  evtol::mgfv::Mesh mesh;
   double h = 0.0;
 };
 
@@ -75,11 +75,11 @@ struct Box {
 Box quarter_box(double h, double growth, double extent, double below, double above, double wake) {
   const std::vector<double> xs = stretched(h, 0.0, std::ceil(1.25 / h) * h, 0.0, extent, growth);
   const std::vector<double> ys = stretched(h, -std::ceil(wake / h) * h, std::ceil(0.75 / h) * h, -below, above, growth);
-  const auto nx = static_cast<mgfv::Index>(xs.size() - 1), ny = static_cast<mgfv::Index>(ys.size() - 1);
-  Box box{mgfv::box_hexahedra(nx, ny, nx), h};
-  mgfv::NodeCoords& nodes = box.mesh.nodes();
-  for (mgfv::Index n = 0; n < nodes.size(); ++n) {
-    const mgfv::Index i = n % (nx + 1), j = (n / (nx + 1)) % (ny + 1), k = n / ((nx + 1) * (ny + 1));
+  const auto nx = static_cast<evtol::mgfv::Index>(xs.size() - 1), ny = static_cast<evtol::mgfv::Index>(ys.size() - 1);
+  Box box{evtol::mgfv::box_hexahedra(nx, ny, nx), h};
+  evtol::mgfv::NodeCoords& nodes = box.mesh.nodes();
+  for (evtol::mgfv::Index n = 0; n < nodes.size(); ++n) {
+    const evtol::mgfv::Index i = n % (nx + 1), j = (n / (nx + 1)) % (ny + 1), k = n / ((nx + 1) * (ny + 1));
     nodes.set(n, Vector3d(xs[static_cast<std::size_t>(i)], ys[static_cast<std::size_t>(j)], xs[static_cast<std::size_t>(k)]));
   }
   return box;
@@ -119,17 +119,17 @@ double mean(const std::vector<double>& a, std::size_t b, std::size_t e) {
   return s / static_cast<double>(e - b);
 }
 
-HoverResult hover(const std::vector<mgfv::ActuatorDisk>& quarter_disks) {
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive still = mgfv::still_air(gas);
-  using K = mgfv::BoundaryKind;
-  const std::vector<mgfv::BoundaryCondition> conditions = {
+HoverResult hover(const std::vector<evtol::mgfv::ActuatorDisk>& quarter_disks) {
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive still = evtol::mgfv::still_air(gas);
+  using K = evtol::mgfv::BoundaryKind;
+  const std::vector<evtol::mgfv::BoundaryCondition> conditions = {
       {K::symmetry, {}},  {K::far_field, still}, {K::far_field, still},
       {K::far_field, still}, {K::symmetry, {}},  {K::far_field, still}};  // xmin xmax ymin ymax zmin zmax
-  mgfv::EulerOperator op(mgfv::solver_topology(box().mesh), conditions, mgfv::OperatorSettings{});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(box().mesh.nodes());
-  const mgfv::StepGeometry g = mgfv::step_geometry(op.topology(), x, x);
-  const mgfv::DiskSources disks(quarter_disks, g.cell_centre, g.volume_half);
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(box().mesh), conditions, evtol::mgfv::OperatorSettings{});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(box().mesh.nodes());
+  const evtol::mgfv::StepGeometry g = evtol::mgfv::step_geometry(op.topology(), x, x);
+  const evtol::mgfv::DiskSources disks(quarter_disks, g.cell_centre, g.volume_half);
 
   HoverResult out;
   out.cells = op.topology().cells;
@@ -138,11 +138,11 @@ HoverResult hover(const std::vector<mgfv::ActuatorDisk>& quarter_disks) {
   out.disk_area = 4.0 * volume / quarter_disks[0].thickness;
   out.induced.resize(disks.disks());
 
-  mgfv::States q(5, out.cells);
+  evtol::mgfv::States q(5, out.cells);
   q.colwise() = gas.conserved(still);
   // The inner loop drops the residual about tenfold in 30 iterations at this acoustic Courant
   // number (~7); 15 were too few: the march blew up in the wake.
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.cfl = 3.0;
   inner.max_iterations = 30;
   inner.relative_drop = 1e-2;
@@ -152,7 +152,7 @@ HoverResult hover(const std::vector<mgfv::ActuatorDisk>& quarter_disks) {
   for (int n = 0; n < out.steps; ++n) {
     op.begin_step(x, x, dt, q);
     op.set_source(disks.sources(q));  // the work f . u with u^n: the source is held over the step
-    const mgfv::InnerReport rep = mgfv::solve_step(op, q, inner);
+    const evtol::mgfv::InnerReport rep = evtol::mgfv::solve_step(op, q, inner);
     out.max_inner = std::max(out.max_inner, rep.iterations);
     double p = 0.0;
     for (std::size_t k = 0; k < disks.disks(); ++k) {
@@ -172,8 +172,8 @@ HoverResult hover(const std::vector<mgfv::ActuatorDisk>& quarter_disks) {
   return out;
 }
 
-mgfv::ActuatorDisk quarter_disk(const char* name, double y, double full_thrust) {
-  mgfv::ActuatorDisk d;
+evtol::mgfv::ActuatorDisk quarter_disk(const char* name, double y, double full_thrust) {
+  evtol::mgfv::ActuatorDisk d;
   d.name = name;
   d.centre = Vector3d(0.0, y, 0.0);
   d.axis = Vector3d::UnitY();

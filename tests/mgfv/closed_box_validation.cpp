@@ -27,12 +27,12 @@
 
 namespace {
 
-using mgfv::States;
+using evtol::mgfv::States;
 
 // A smooth random state: each primitive variable the sum of three plane waves with random wave
 // vectors (components in [-3, 3]) and phases. Raw mt19937 words, so the state is the same with
 // every standard library.
-States smooth_random_state(const mgfv::IdealGas& gas, const Eigen::Matrix3Xd& centres, std::uint32_t seed) {
+States smooth_random_state(const evtol::mgfv::IdealGas& gas, const Eigen::Matrix3Xd& centres, std::uint32_t seed) {
   std::mt19937 rng(seed);
   const auto uniform = [&rng](double a, double b) { return a + (b - a) * (static_cast<double>(rng()) / 4294967296.0); };
   struct Wave {
@@ -54,7 +54,7 @@ States smooth_random_state(const mgfv::IdealGas& gas, const Eigen::Matrix3Xd& ce
   States q(5, centres.cols());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d x = centres.col(c);
-    const mgfv::Primitive w{1.0 + 0.2 * field(0, x), Eigen::Vector3d(0.2 * field(1, x), 0.2 * field(2, x), 0.2 * field(3, x)),
+    const evtol::mgfv::Primitive w{1.0 + 0.2 * field(0, x), Eigen::Vector3d(0.2 * field(1, x), 0.2 * field(2, x), 0.2 * field(3, x)),
                             1.0 / gas.gamma + 0.15 * field(4, x)};
     q.col(c) = gas.conserved(w);
   }
@@ -77,8 +77,8 @@ Totals totals(const States& q, const std::vector<double>& volume) {
 // sum_c V^{n+1} R_c, mass and energy components.
 Totals residual_totals(const States& r, const std::vector<double>& volume) { return totals(r, volume); }
 
-std::vector<mgfv::BoundaryCondition> slip_walls() {
-  return std::vector<mgfv::BoundaryCondition>(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
+std::vector<evtol::mgfv::BoundaryCondition> slip_walls() {
+  return std::vector<evtol::mgfv::BoundaryCondition>(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
 }
 
 // The boundary fluxes H_f = dt |S̄| F̂ summed over all slip-wall faces, mass and energy, at the
@@ -91,11 +91,11 @@ struct WallFlux {
   double largest_energy = 0.0;
 };
 
-WallFlux first_order_wall_fluxes(const mgfv::EulerOperator& op, const States& q) {
+WallFlux first_order_wall_fluxes(const evtol::mgfv::EulerOperator& op, const States& q) {
   const auto& topo = op.topology();
   const auto& g = op.geometry();
   const auto& settings = op.settings();
-  const mgfv::IdealGas& gas = settings.gas;
+  const evtol::mgfv::IdealGas& gas = settings.gas;
   WallFlux out;
   double worst = 0.0;
   for (std::int32_t f = 0; f < topo.faces(); ++f) {
@@ -106,10 +106,10 @@ WallFlux first_order_wall_fluxes(const mgfv::EulerOperator& op, const States& q)
     if (area == 0.0) continue;
     const Eigen::Vector3d n = s / area;
     const double vgn = g.swept[static_cast<std::size_t>(f)] / (op.dt() * area);
-    const mgfv::Primitive in = gas.primitive(0.5 * (op.old_state().col(o) + q.col(o)));
-    mgfv::Primitive ghost = in;
+    const evtol::mgfv::Primitive in = gas.primitive(0.5 * (op.old_state().col(o) + q.col(o)));
+    evtol::mgfv::Primitive ghost = in;
     ghost.u = in.u - 2.0 * (in.u.dot(n) - vgn) * n;
-    const mgfv::Conserved h = (op.dt() * area) * mgfv::roe_flux(gas, in, ghost, n, vgn, settings.roe);
+    const evtol::mgfv::Conserved h = (op.dt() * area) * evtol::mgfv::roe_flux(gas, in, ghost, n, vgn, settings.roe);
     out.sum.mass += h[0];
     out.sum.energy += h[4];
     // The flux of a slip wall is pressure alone, [0, p* n, p* v_gn] (docs/method-notes.md §5): the
@@ -140,20 +140,20 @@ Eigen::Matrix3Xd rigidly_moved(const Eigen::Matrix3Xd& x0, double t) {
 
 TEST_CASE("closed box, jittered tetrahedra: each step the totals change by sum V R alone",
           "[mgfv][validation][conservation]") {
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(5, 5, 5);
-  mgfv::jitter(mesh, 0.2, 21);
-  const mgfv::IdealGas gas{};
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), slip_walls(), mgfv::OperatorSettings{});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  States q = smooth_random_state(gas, mgfv::step_geometry(op.topology(), x, x).cell_centre, 7);
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(5, 5, 5);
+  evtol::mgfv::jitter(mesh, 0.2, 21);
+  const evtol::mgfv::IdealGas gas{};
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), slip_walls(), evtol::mgfv::OperatorSettings{});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  States q = smooth_random_state(gas, evtol::mgfv::step_geometry(op.topology(), x, x).cell_centre, 7);
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 4;  // deliberately unconverged: the identity must hold anyway
   const double dt = 0.05;    // Courant number about 0.5 on the cubes of side 0.2
   double worst_mass = 0.0, worst_energy = 0.0, largest_mass_rv = 0.0, largest_energy_rv = 0.0;
   for (int step = 0; step < 100; ++step) {
     op.begin_step(x, x, dt, q);
     const States q0 = q;
-    (void)mgfv::solve_step(op, q, inner);
+    (void)evtol::mgfv::solve_step(op, q, inner);
     States r;
     op.residual(q, r);
     const auto& g = op.geometry();
@@ -175,15 +175,15 @@ TEST_CASE("closed box, jittered tetrahedra: each step the totals change by sum V
 
 TEST_CASE("closed box, inner loop to round-off: mass and energy stay constant",
           "[mgfv][validation][conservation]") {
-  mgfv::Mesh mesh = mgfv::box_mixed(4, 3, 3);
-  mgfv::jitter(mesh, 0.2, 22);
-  const mgfv::IdealGas gas{};
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), slip_walls(), mgfv::OperatorSettings{});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  const mgfv::StepGeometry g0 = mgfv::step_geometry(op.topology(), x, x);
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_mixed(4, 3, 3);
+  evtol::mgfv::jitter(mesh, 0.2, 22);
+  const evtol::mgfv::IdealGas gas{};
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), slip_walls(), evtol::mgfv::OperatorSettings{});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  const evtol::mgfv::StepGeometry g0 = evtol::mgfv::step_geometry(op.topology(), x, x);
   States q = smooth_random_state(gas, g0.cell_centre, 8);
   const Totals start = totals(q, g0.volume_new);
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.cfl = 2.0;
   inner.max_iterations = 400;
   inner.relative_drop = 0.0;
@@ -193,8 +193,8 @@ TEST_CASE("closed box, inner loop to round-off: mass and energy stay constant",
   int capped = 0;
   for (int step = 0; step < 100; ++step) {
     op.begin_step(x, x, dt, q);
-    const mgfv::InnerReport rep = mgfv::solve_step(op, q, inner);
-    if (rep.stop == mgfv::InnerStop::iteration_cap) ++capped;
+    const evtol::mgfv::InnerReport rep = evtol::mgfv::solve_step(op, q, inner);
+    if (rep.stop == evtol::mgfv::InnerStop::iteration_cap) ++capped;
     worst_final_residual = std::max(worst_final_residual, rep.final_residual);
     const Totals now = totals(q, op.geometry().volume_new);
     worst_mass = std::max(worst_mass, std::abs(now.mass - start.mass) / start.mass);
@@ -210,15 +210,15 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
           "[mgfv][validation][conservation]") {
   const bool second_order = GENERATE(false, true);
   CAPTURE(second_order);
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(4, 4, 4);
-  mgfv::jitter(mesh, 0.2, 23);
-  const mgfv::IdealGas gas{};
-  mgfv::OperatorSettings settings;
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(4, 4, 4);
+  evtol::mgfv::jitter(mesh, 0.2, 23);
+  const evtol::mgfv::IdealGas gas{};
+  evtol::mgfv::OperatorSettings settings;
   settings.second_order = second_order;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), slip_walls(), settings);
-  const Eigen::Matrix3Xd x0 = mgfv::node_positions(mesh.nodes());
-  States q = smooth_random_state(gas, mgfv::step_geometry(op.topology(), x0, x0).cell_centre, 9);
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), slip_walls(), settings);
+  const Eigen::Matrix3Xd x0 = evtol::mgfv::node_positions(mesh.nodes());
+  States q = smooth_random_state(gas, evtol::mgfv::step_geometry(op.topology(), x0, x0).cell_centre, 9);
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 4;  // unconverged on purpose, as above
   const double dt = 0.02;    // 100 steps: the box turns 3 rad and travels 0.75
   double worst_mass = 0.0, worst_energy = 0.0, largest_wall_mass = 0.0, worst_energy_vs_momentum = 0.0;
@@ -227,7 +227,7 @@ TEST_CASE("closed box moving rigidly: mass by sum V R alone, energy also by the 
   for (int step = 0; step < 100; ++step) {
     op.begin_step(rigidly_moved(x0, step * dt), rigidly_moved(x0, (step + 1) * dt), dt, q);
     const States q0 = q;
-    (void)mgfv::solve_step(op, q, inner);
+    (void)evtol::mgfv::solve_step(op, q, inner);
     States r;
     op.residual(q, r);
     const auto& g = op.geometry();

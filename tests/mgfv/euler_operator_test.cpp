@@ -16,11 +16,11 @@
 
 namespace {
 
-using mgfv::States;
+using evtol::mgfv::States;
 
-States uniform(const mgfv::IdealGas& gas, const mgfv::Primitive& w, Eigen::Index cells) {
+States uniform(const evtol::mgfv::IdealGas& gas, const evtol::mgfv::Primitive& w, Eigen::Index cells) {
   States q(5, cells);
-  const mgfv::Conserved c = gas.conserved(w);
+  const evtol::mgfv::Conserved c = gas.conserved(w);
   for (Eigen::Index i = 0; i < cells; ++i) q.col(i) = c;
   return q;
 }
@@ -47,31 +47,31 @@ Eigen::Matrix3Xd moved(const Eigen::Matrix3Xd& x0, double t) {
 TEST_CASE("a uniform flow stays uniform to round-off on a deforming, rotating tetrahedral grid",
           "[mgfv][operator][gcl]") {
   const bool second_order = GENERATE(false, true);
-  const auto scheme = GENERATE(mgfv::InnerScheme::runge_kutta, mgfv::InnerScheme::lu_sgs);
-  CAPTURE(second_order, mgfv::to_string(scheme));
-  mgfv::Mesh mesh = mgfv::box_tetrahedra(4, 4, 4);
-  mgfv::jitter(mesh, 0.2, 3);
-  const mgfv::IdealGas gas{};
+  const auto scheme = GENERATE(evtol::mgfv::InnerScheme::runge_kutta, evtol::mgfv::InnerScheme::lu_sgs);
+  CAPTURE(second_order, evtol::mgfv::to_string(scheme));
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(4, 4, 4);
+  evtol::mgfv::jitter(mesh, 0.2, 3);
+  const evtol::mgfv::IdealGas gas{};
   const Eigen::Vector3d direction = Eigen::Vector3d(0.6, -0.3, 0.74).normalized();
-  const mgfv::Primitive inf{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf});
-  mgfv::OperatorSettings settings;
+  const evtol::mgfv::Primitive inf{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, inf});
+  evtol::mgfv::OperatorSettings settings;
   settings.second_order = second_order;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, settings);
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, settings);
 
-  const Eigen::Matrix3Xd x0 = mgfv::node_positions(mesh.nodes());
+  const Eigen::Matrix3Xd x0 = evtol::mgfv::node_positions(mesh.nodes());
   States q = uniform(gas, inf, mesh.num_cells());
   const States q_inf = q;
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 3;
   inner.absolute_floor = 0.0;  // iterate anyway: any geometric error would move q
   inner.relative_drop = 0.0;
   inner.scheme = scheme;
-  if (scheme == mgfv::InnerScheme::lu_sgs) inner.cfl = 1e6;
+  if (scheme == evtol::mgfv::InnerScheme::lu_sgs) inner.cfl = 1e6;
   const double dt = 0.05;
   for (int step = 0; step < 50; ++step) {
     op.begin_step(moved(x0, step * dt), moved(x0, (step + 1) * dt), dt, q);
-    (void)mgfv::solve_step(op, q, inner);
+    (void)evtol::mgfv::solve_step(op, q, inner);
   }
   const double error = (q - q_inf).cwiseAbs().maxCoeff();
   CAPTURE(error);
@@ -79,34 +79,34 @@ TEST_CASE("a uniform flow stays uniform to round-off on a deforming, rotating te
 }
 
 TEST_CASE("in a closed box the totals change only by the remaining inner residual", "[mgfv][operator][conservation]") {
-  const auto scheme = GENERATE(mgfv::InnerScheme::runge_kutta, mgfv::InnerScheme::lu_sgs);
-  CAPTURE(mgfv::to_string(scheme));
-  mgfv::Mesh mesh = mgfv::box_mixed(5, 4, 4);
-  mgfv::jitter(mesh, 0.2, 5);
-  const mgfv::IdealGas gas{};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
+  const auto scheme = GENERATE(evtol::mgfv::InnerScheme::runge_kutta, evtol::mgfv::InnerScheme::lu_sgs);
+  CAPTURE(evtol::mgfv::to_string(scheme));
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_mixed(5, 4, 4);
+  evtol::mgfv::jitter(mesh, 0.2, 5);
+  const evtol::mgfv::IdealGas gas{};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
 
   // A smooth random state (no jumps), at rest on average.
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double kx = u(rng), ky = u(rng), kz = u(rng);
-  op.begin_step(x, x, 0.01, uniform(gas, mgfv::still_air(gas), mesh.num_cells()));
+  op.begin_step(x, x, 0.01, uniform(gas, evtol::mgfv::still_air(gas), mesh.num_cells()));
   States q(5, mesh.num_cells());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d p = op.geometry().cell_centre.col(c);
     const double s = std::sin(3.0 * kx * p.x() + 2.0 * ky * p.y() + kz * p.z());
     q.col(c) = gas.conserved({1.0 + 0.2 * s, Eigen::Vector3d(0.1 * s, -0.05 * s, 0.08 * s), 0.7 + 0.1 * s});
   }
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 4;  // deliberately unconverged: the identity must hold anyway
   inner.scheme = scheme;
   double worst_mass = 0.0, worst_energy = 0.0;
   for (int step = 0; step < 20; ++step) {
     op.begin_step(x, x, 0.01, q);
     const States q0 = q;
-    (void)mgfv::solve_step(op, q, inner);
+    (void)evtol::mgfv::solve_step(op, q, inner);
     States r;
     op.residual(q, r);
     const auto& g = op.geometry();
@@ -128,12 +128,12 @@ TEST_CASE("in a closed box the totals change only by the remaining inner residua
 }
 
 TEST_CASE("an unphysical state stops the operator and names the cell", "[mgfv][operator]") {
-  mgfv::Mesh mesh = mgfv::box_hexahedra(2, 2, 2);
-  const mgfv::IdealGas gas{};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{});
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  States q = uniform(gas, mgfv::still_air(gas), mesh.num_cells());
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_hexahedra(2, 2, 2);
+  const evtol::mgfv::IdealGas gas{};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{});
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  States q = uniform(gas, evtol::mgfv::still_air(gas), mesh.num_cells());
   op.begin_step(x, x, 0.1, q);
   q(4, 5) = -3.0;  // the half-level energy of cell 5 turns negative
   States r;
@@ -141,14 +141,14 @@ TEST_CASE("an unphysical state stops the operator and names the cell", "[mgfv][o
 }
 
 TEST_CASE("the residual is the same bit for bit on one and on two threads", "[mgfv][operator][threads]") {
-  mgfv::Mesh mesh = mgfv::box_mixed(6, 5, 4);
-  mgfv::jitter(mesh, 0.2, 13);
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, 0.0), 1.0 / gas.gamma};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf});
-  bcs[2].kind = mgfv::BoundaryKind::slip_wall;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, {});
-  const Eigen::Matrix3Xd x0 = mgfv::node_positions(mesh.nodes());
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_mixed(6, 5, 4);
+  evtol::mgfv::jitter(mesh, 0.2, 13);
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, 0.0), 1.0 / gas.gamma};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, inf});
+  bcs[2].kind = evtol::mgfv::BoundaryKind::slip_wall;
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, {});
+  const Eigen::Matrix3Xd x0 = evtol::mgfv::node_positions(mesh.nodes());
   op.begin_step(x0, moved(x0, 0.02), 0.02, uniform(gas, inf, mesh.num_cells()));
   States q(5, mesh.num_cells());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {

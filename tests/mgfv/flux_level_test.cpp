@@ -19,11 +19,11 @@ namespace {
 
 // The amplitude of the half wave p' = P cos(pi x), u = P / (rho c) sin(pi x): the two
 // projections in units of velocity, whose squares add up to a constant in the exact solution.
-double amplitude(const mgfv::IdealGas& gas, const mgfv::States& q, const mgfv::StepGeometry& g, double p0) {
+double amplitude(const evtol::mgfv::IdealGas& gas, const evtol::mgfv::States& q, const evtol::mgfv::StepGeometry& g, double p0) {
   double ap = 0.0, au = 0.0, cc = 0.0, ss = 0.0;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const double x = g.cell_centre(0, c), v = g.volume_new[static_cast<std::size_t>(c)];
-    const mgfv::Primitive w = gas.primitive(q.col(c));
+    const evtol::mgfv::Primitive w = gas.primitive(q.col(c));
     ap += v * (w.p - p0) * std::cos(M_PI * x);  // rho0 c0 = 1
     au += v * w.u.x() * std::sin(M_PI * x);
     cc += v * std::cos(M_PI * x) * std::cos(M_PI * x);
@@ -38,18 +38,18 @@ TEST_CASE("the flux level damps an unresolved acoustic wave by the theta-method'
   const double theta = GENERATE(0.5, 0.6, 1.0);
   CAPTURE(theta);
   const int nx = 64;
-  mgfv::Mesh mesh = mgfv::box_hexahedra(nx, 1, 1, Eigen::Vector3d(1.0, 1.0 / nx, 1.0 / nx));
-  const mgfv::IdealGas gas{};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::OperatorSettings settings;
-  settings.limiter = mgfv::Limiter::none;
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_hexahedra(nx, 1, 1, Eigen::Vector3d(1.0, 1.0 / nx, 1.0 / nx));
+  const evtol::mgfv::IdealGas gas{};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::OperatorSettings settings;
+  settings.limiter = evtol::mgfv::Limiter::none;
   settings.flux_level = theta;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, settings);
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, settings);
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
 
   const double p0 = 1.0 / gas.gamma, eps = 1e-3;  // linear: rho0 = c0 = 1
   const double omega = M_PI, dt = 3.0 / omega;   // ω Δt = 3, acoustic Courant number 61
-  mgfv::States q(5, mesh.num_cells());
+  evtol::mgfv::States q(5, mesh.num_cells());
   op.begin_step(x, x, dt, q.setZero());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const double pressure = p0 * (1.0 + eps * std::cos(M_PI * op.geometry().cell_centre(0, c)));
@@ -57,8 +57,8 @@ TEST_CASE("the flux level damps an unresolved acoustic wave by the theta-method'
   }
   const double a0 = amplitude(gas, q, op.geometry(), p0);
 
-  mgfv::DualTimeSettings inner;
-  inner.scheme = mgfv::InnerScheme::newton_krylov;
+  evtol::mgfv::DualTimeSettings inner;
+  inner.scheme = evtol::mgfv::InnerScheme::newton_krylov;
   inner.cfl = 1e6;
   inner.max_iterations = 2000;
   inner.relative_drop = 1e-9;
@@ -67,8 +67,8 @@ TEST_CASE("the flux level damps an unresolved acoustic wave by the theta-method'
   const int steps = 5;
   for (int s = 0; s < steps; ++s) {
     op.begin_step(x, x, dt, q);
-    const mgfv::InnerReport report = mgfv::solve_step(op, q, inner);
-    REQUIRE(report.stop == mgfv::InnerStop::relative_drop);
+    const evtol::mgfv::InnerReport report = evtol::mgfv::solve_step(op, q, inner);
+    REQUIRE(report.stop == evtol::mgfv::InnerStop::relative_drop);
   }
   const double ratio = amplitude(gas, q, op.geometry(), p0) / a0;
   const double xw = omega * dt;
@@ -79,9 +79,9 @@ TEST_CASE("the flux level damps an unresolved acoustic wave by the theta-method'
 }
 
 TEST_CASE("the operator refuses a flux level outside [1/2, 1]", "[mgfv][operator][time]") {
-  mgfv::Mesh mesh = mgfv::box_hexahedra(2, 1, 1);
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::OperatorSettings settings;
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_hexahedra(2, 1, 1);
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::OperatorSettings settings;
   settings.flux_level = GENERATE(0.4, 1.2);
-  CHECK_THROWS_AS(mgfv::EulerOperator(mgfv::solver_topology(mesh), bcs, settings), std::invalid_argument);
+  CHECK_THROWS_AS(evtol::mgfv::EulerOperator(evtol::mgfv::solver_topology(mesh), bcs, settings), std::invalid_argument);
 }

@@ -17,25 +17,25 @@
 
 namespace {
 
-using mgfv::States;
+using evtol::mgfv::States;
 
 // A closed, jittered mixed-element box that turns about a tilted axis, with Sod's two states
 // on either side of the plane x = 0.45: the limiters act along the whole discontinuity.
 struct ShockBox {
-  mgfv::IdealGas gas{};
-  mgfv::Mesh mesh = mgfv::box_mixed(6, 5, 4);
+  evtol::mgfv::IdealGas gas{};
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_mixed(6, 5, 4);
   Eigen::Matrix3Xd x0;
 
   ShockBox() {
-    mgfv::jitter(mesh, 0.2, 23);
-    x0 = mgfv::node_positions(mesh.nodes());
+    evtol::mgfv::jitter(mesh, 0.2, 23);
+    x0 = evtol::mgfv::node_positions(mesh.nodes());
   }
 
-  [[nodiscard]] mgfv::EulerOperator op(mgfv::Limiter limiter = mgfv::Limiter::van_leer_recast) const {
-    std::vector<mgfv::BoundaryCondition> walls(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-    mgfv::OperatorSettings settings;
+  [[nodiscard]] evtol::mgfv::EulerOperator op(evtol::mgfv::Limiter limiter = evtol::mgfv::Limiter::van_leer_recast) const {
+    std::vector<evtol::mgfv::BoundaryCondition> walls(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+    evtol::mgfv::OperatorSettings settings;
     settings.limiter = limiter;
-    return mgfv::EulerOperator(mgfv::solver_topology(mesh), walls, settings);
+    return evtol::mgfv::EulerOperator(evtol::mgfv::solver_topology(mesh), walls, settings);
   }
 
   [[nodiscard]] Eigen::Matrix3Xd nodes(double t) const {
@@ -45,7 +45,7 @@ struct ShockBox {
   }
 
   // Prepares the step from t = 0 to dt and returns q^n.
-  States begin(mgfv::EulerOperator& op, double dt) const {
+  States begin(evtol::mgfv::EulerOperator& op, double dt) const {
     op.begin_step(x0, x0, dt, States::Zero(5, mesh.num_cells()));
     States q(5, mesh.num_cells());
     for (Eigen::Index c = 0; c < q.cols(); ++c) {
@@ -58,7 +58,7 @@ struct ShockBox {
 };
 
 // A smooth change of every conserved component: a state the limiters see differently.
-States perturbed(const States& q, const mgfv::StepGeometry& g) {
+States perturbed(const States& q, const evtol::mgfv::StepGeometry& g) {
   States p = q;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d x = g.cell_centre.col(c);
@@ -79,7 +79,7 @@ double mass(const States& q, const std::vector<double>& volume) {
 
 TEST_CASE("a frozen limiter holds the values of the residual it froze at", "[mgfv][limiter]") {
   const ShockBox box;
-  mgfv::EulerOperator op = box.op();
+  evtol::mgfv::EulerOperator op = box.op();
   const States q0 = box.begin(op, 0.05);
   const States q1 = perturbed(q0, op.geometry());
 
@@ -103,7 +103,7 @@ TEST_CASE("a frozen limiter holds the values of the residual it froze at", "[mgf
   CHECK((r.array() == r1_live.array()).all());
 
   // Without a limiter there is nothing to hold.
-  mgfv::EulerOperator plain = box.op(mgfv::Limiter::none);
+  evtol::mgfv::EulerOperator plain = box.op(evtol::mgfv::Limiter::none);
   (void)box.begin(plain, 0.05);
   plain.residual(q1, r1_live);
   plain.residual(q0, r0);
@@ -114,7 +114,7 @@ TEST_CASE("a frozen limiter holds the values of the residual it froze at", "[mgf
 
 TEST_CASE("the limiters can only be frozen after a residual of the step, and a new step thaws them", "[mgfv][limiter]") {
   const ShockBox box;
-  mgfv::EulerOperator op = box.op();
+  evtol::mgfv::EulerOperator op = box.op();
   const States q0 = box.begin(op, 0.05);
   CHECK_THROWS_AS(op.freeze_limiter(true), std::logic_error);
   CHECK_NOTHROW(op.freeze_limiter(false));
@@ -131,15 +131,15 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
           "[mgfv][limiter][implicit]") {
   const ShockBox box;
   const double dt = 0.05;  // an acoustic Courant number of about 2 on the cells
-  const auto solve = [&](const mgfv::DualTimeSettings& inner) {
-    mgfv::EulerOperator op = box.op();
+  const auto solve = [&](const evtol::mgfv::DualTimeSettings& inner) {
+    evtol::mgfv::EulerOperator op = box.op();
     States q = box.begin(op, dt);
-    const mgfv::InnerReport report = mgfv::solve_step(op, q, inner);
+    const evtol::mgfv::InnerReport report = evtol::mgfv::solve_step(op, q, inner);
     CHECK_FALSE(op.limiter_frozen());  // the operator leaves live however the loop ended
     return std::tuple{q, report, mass(q, op.geometry().volume_new)};
   };
-  mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 6, .relative_drop = 0.0, .absolute_floor = 0.0,
-                               .scheme = mgfv::InnerScheme::lu_sgs};
+  evtol::mgfv::DualTimeSettings inner{.cfl = 1000.0, .max_iterations = 6, .relative_drop = 0.0, .absolute_floor = 0.0,
+                               .scheme = evtol::mgfv::InnerScheme::lu_sgs};
   const auto [q_live, live, m_live] = solve(inner);
   inner.freeze_limiter_after = 6;  // the six iterations end the step before it would freeze
   const auto [q_late, late, m_late] = solve(inner);
@@ -154,8 +154,8 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
   inner.max_iterations = 400;
   inner.relative_drop = 1e-11;
   const auto [q_conv, conv, m_conv] = solve(inner);
-  REQUIRE(conv.stop == mgfv::InnerStop::relative_drop);
-  mgfv::EulerOperator op = box.op();
+  REQUIRE(conv.stop == evtol::mgfv::InnerStop::relative_drop);
+  evtol::mgfv::EulerOperator op = box.op();
   const States q0 = box.begin(op, dt);
   const double m0 = mass(q0, op.geometry().volume_old);
   CAPTURE(m0, m_conv, conv.iterations);
@@ -164,7 +164,7 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
   // Held at the smallest of the last three iterations' limiters: another step, as conservative.
   inner.freeze_limiter_span = 3;
   const auto [q_span, span, m_span] = solve(inner);
-  REQUIRE(span.stop == mgfv::InnerStop::relative_drop);
+  REQUIRE(span.stop == evtol::mgfv::InnerStop::relative_drop);
   CHECK_FALSE((q_span.array() == q_conv.array()).all());
   CAPTURE(m_span, span.iterations);
   CHECK(std::abs(m_span - m0) <= 1e-12 * m0);
@@ -185,7 +185,7 @@ TEST_CASE("solve_step holds the limiters after the set iterations only, and the 
 TEST_CASE("a tracked limiter minimum holds the cell-wise smallest values of the residuals since it began",
           "[mgfv][limiter]") {
   const ShockBox box;
-  mgfv::EulerOperator op = box.op();
+  evtol::mgfv::EulerOperator op = box.op();
   const States q0 = box.begin(op, 0.05);
   const States q1 = perturbed(q0, op.geometry());
   const States q2 = perturbed(q1, op.geometry());
@@ -211,7 +211,7 @@ TEST_CASE("a tracked limiter minimum holds the cell-wise smallest values of the 
   // Held, the residual of q2 is that of the minimum: below q2's live limiters somewhere, so
   // it differs from q2's live residual.
   op.residual(q2, r);
-  mgfv::EulerOperator live = box.op();
+  evtol::mgfv::EulerOperator live = box.op();
   (void)box.begin(live, 0.05);
   States r_live;
   live.residual(q2, r_live);

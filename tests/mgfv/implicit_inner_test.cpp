@@ -19,25 +19,25 @@
 
 namespace {
 
-using mgfv::States;
+using evtol::mgfv::States;
 
 // A jittered mixed-element box: a far field at xmin, slip walls elsewhere, in a flow at Mach 0.3
 // along x with a pressure pulse, on a grid that turns about a tilted axis through its centre.
 struct PulseCase {
-  mgfv::IdealGas gas{};
-  mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.0, 0.0), 1.0 / 1.4};
-  mgfv::Mesh mesh = mgfv::box_mixed(6, 5, 4);
+  evtol::mgfv::IdealGas gas{};
+  evtol::mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.0, 0.0), 1.0 / 1.4};
+  evtol::mgfv::Mesh mesh = evtol::mgfv::box_mixed(6, 5, 4);
   Eigen::Matrix3Xd x0;
 
   PulseCase() {
-    mgfv::jitter(mesh, 0.2, 17);
-    x0 = mgfv::node_positions(mesh.nodes());
+    evtol::mgfv::jitter(mesh, 0.2, 17);
+    x0 = evtol::mgfv::node_positions(mesh.nodes());
   }
 
-  [[nodiscard]] mgfv::EulerOperator op() const {
-    std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-    bcs[0] = mgfv::BoundaryCondition{mgfv::BoundaryKind::far_field, inf};
-    return mgfv::EulerOperator(mgfv::solver_topology(mesh), bcs, {});
+  [[nodiscard]] evtol::mgfv::EulerOperator op() const {
+    std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+    bcs[0] = evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, inf};
+    return evtol::mgfv::EulerOperator(evtol::mgfv::solver_topology(mesh), bcs, {});
   }
 
   [[nodiscard]] Eigen::Matrix3Xd nodes(double t) const {
@@ -47,7 +47,7 @@ struct PulseCase {
   }
 
   // q^n: the free stream with a Gaussian pressure pulse (isentropic) near the box's centre.
-  [[nodiscard]] States initial(const mgfv::EulerOperator& op) const {
+  [[nodiscard]] States initial(const evtol::mgfv::EulerOperator& op) const {
     States q(5, mesh.num_cells());
     for (Eigen::Index c = 0; c < q.cols(); ++c) {
       const Eigen::Vector3d p = op.geometry().cell_centre.col(c) - Eigen::Vector3d(0.45, 0.5, 0.55);
@@ -62,16 +62,16 @@ struct PulseCase {
 // One physical step of dt (acoustic Courant number about 3 on the cells) from the pulse.
 struct StepResult {
   States q0, q;
-  mgfv::InnerReport report;
+  evtol::mgfv::InnerReport report;
 };
 
-StepResult solve(const PulseCase& pc, const mgfv::DualTimeSettings& inner, double dt = 0.5) {
-  mgfv::EulerOperator op = pc.op();
+StepResult solve(const PulseCase& pc, const evtol::mgfv::DualTimeSettings& inner, double dt = 0.5) {
+  evtol::mgfv::EulerOperator op = pc.op();
   op.begin_step(pc.x0, pc.x0, dt, States::Zero(5, pc.mesh.num_cells()));
   const States q0 = pc.initial(op);
   op.begin_step(pc.nodes(0.0), pc.nodes(dt), dt, q0);
   StepResult res{q0, q0, {}};
-  res.report = mgfv::solve_step(op, res.q, inner);
+  res.report = evtol::mgfv::solve_step(op, res.q, inner);
   return res;
 }
 
@@ -79,24 +79,24 @@ StepResult solve(const PulseCase& pc, const mgfv::DualTimeSettings& inner, doubl
 
 TEST_CASE("the implicit inner schemes and the Runge-Kutta march converge to the same step", "[mgfv][implicit]") {
   const PulseCase pc;
-  mgfv::DualTimeSettings rk;
+  evtol::mgfv::DualTimeSettings rk;
   rk.cfl = 2.0;
   rk.max_iterations = 4000;
   rk.relative_drop = 1e-11;
   rk.absolute_floor = 0.0;
   static const StepResult a = solve(pc, rk);  // once for every generated section
-  REQUIRE(a.report.stop == mgfv::InnerStop::relative_drop);
+  REQUIRE(a.report.stop == evtol::mgfv::InnerStop::relative_drop);
 
-  const auto scheme = GENERATE(mgfv::InnerScheme::lu_sgs, mgfv::InnerScheme::newton_krylov);
+  const auto scheme = GENERATE(evtol::mgfv::InnerScheme::lu_sgs, evtol::mgfv::InnerScheme::newton_krylov);
   const int blocks = GENERATE(1, 5);
   const double cfl = GENERATE(20.0, 1e6);
-  CAPTURE(mgfv::to_string(scheme), blocks, cfl);
-  mgfv::DualTimeSettings lu = rk;
+  CAPTURE(evtol::mgfv::to_string(scheme), blocks, cfl);
+  evtol::mgfv::DualTimeSettings lu = rk;
   lu.scheme = scheme;
   lu.cfl = cfl;
   lu.sweep_blocks = blocks;
   const StepResult b = solve(pc, lu);
-  REQUIRE(b.report.stop == mgfv::InnerStop::relative_drop);
+  REQUIRE(b.report.stop == evtol::mgfv::InnerStop::relative_drop);
   const double difference = (a.q - b.q).cwiseAbs().maxCoeff();
   const double change = (a.q - a.q0).cwiseAbs().maxCoeff();
   CAPTURE(a.report.residual_evaluations, b.report.residual_evaluations, difference, change);
@@ -106,9 +106,9 @@ TEST_CASE("the implicit inner schemes and the Runge-Kutta march converge to the 
 TEST_CASE("the implicit inner schemes give the same step bit for bit on one and on two threads",
           "[mgfv][implicit][threads]") {
   const PulseCase pc;
-  mgfv::DualTimeSettings lu;
-  lu.scheme = GENERATE(mgfv::InnerScheme::lu_sgs, mgfv::InnerScheme::newton_krylov);
-  CAPTURE(mgfv::to_string(lu.scheme));
+  evtol::mgfv::DualTimeSettings lu;
+  lu.scheme = GENERATE(evtol::mgfv::InnerScheme::lu_sgs, evtol::mgfv::InnerScheme::newton_krylov);
+  CAPTURE(evtol::mgfv::to_string(lu.scheme));
   lu.cfl = 50.0;
   lu.max_iterations = 6;
   lu.sweep_blocks = 7;
@@ -124,16 +124,16 @@ TEST_CASE("the implicit inner schemes give the same step bit for bit on one and 
 
 TEST_CASE("the inner schemes refuse a pseudo Courant number or sweep blocks that cannot work", "[mgfv][implicit]") {
   const PulseCase pc;
-  mgfv::DualTimeSettings bad;
-  bad.scheme = mgfv::InnerScheme::lu_sgs;
+  evtol::mgfv::DualTimeSettings bad;
+  bad.scheme = evtol::mgfv::InnerScheme::lu_sgs;
   bad.cfl = 0.0;
   CHECK_THROWS_AS(solve(pc, bad), std::invalid_argument);
   bad.cfl = 5.0;
   bad.sweep_blocks = 0;
   CHECK_THROWS_AS(solve(pc, bad), std::invalid_argument);
-  CHECK_THROWS_AS(mgfv::LuSgs(0), std::invalid_argument);
+  CHECK_THROWS_AS(evtol::mgfv::LuSgs(0), std::invalid_argument);
   bad.sweep_blocks = 4;
-  bad.scheme = mgfv::InnerScheme::newton_krylov;
+  bad.scheme = evtol::mgfv::InnerScheme::newton_krylov;
   bad.krylov_dimension = 0;
   CHECK_THROWS_AS(solve(pc, bad), std::invalid_argument);
   bad.krylov_dimension = 20;
@@ -143,22 +143,22 @@ TEST_CASE("the inner schemes refuse a pseudo Courant number or sweep blocks that
 
 TEST_CASE("a step that starts below the floor keeps q^n unless it must iterate first", "[mgfv][implicit]") {
   const PulseCase pc;
-  const mgfv::DualTimeSettings converged{.cfl = 1000.0, .max_iterations = 4000, .relative_drop = 1e-10,
-                                         .absolute_floor = 0.0, .scheme = mgfv::InnerScheme::lu_sgs};
+  const evtol::mgfv::DualTimeSettings converged{.cfl = 1000.0, .max_iterations = 4000, .relative_drop = 1e-10,
+                                         .absolute_floor = 0.0, .scheme = evtol::mgfv::InnerScheme::lu_sgs};
   static const StepResult exact = solve(pc, converged);
-  REQUIRE(exact.report.stop == mgfv::InnerStop::relative_drop);
+  REQUIRE(exact.report.stop == evtol::mgfv::InnerStop::relative_drop);
 
-  mgfv::DualTimeSettings floor = converged;
+  evtol::mgfv::DualTimeSettings floor = converged;
   floor.absolute_floor = 2.0 * exact.report.first_residual;  // the whole step lies below it
   const StepResult kept = solve(pc, floor);
   CHECK(kept.report.iterations == 0);
-  CHECK(kept.report.stop == mgfv::InnerStop::absolute_floor);
+  CHECK(kept.report.stop == evtol::mgfv::InnerStop::absolute_floor);
   CHECK((kept.q.array() == kept.q0.array()).all());  // the step's change is lost
 
   floor.min_iterations = 1;
   const StepResult moved = solve(pc, floor);
   CHECK(moved.report.iterations == 1);
-  CHECK(moved.report.stop == mgfv::InnerStop::absolute_floor);
+  CHECK(moved.report.stop == evtol::mgfv::InnerStop::absolute_floor);
   // The one iteration moves q^n towards the step's solution (a quarter of the way on this
   // stiff pulse, at an acoustic Courant number of about 3) and drops the residual.
   const double missed = (moved.q - exact.q).norm();

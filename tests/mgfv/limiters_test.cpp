@@ -11,10 +11,10 @@
 
 namespace {
 
-using mgfv::Limiter;
+using evtol::mgfv::Limiter;
 
 /// psi as a function of r >= 0 (delta2 = 1, delta_max = r).
-double psi(Limiter lim, double r, double eps2 = 0.0) { return mgfv::limiter_value(lim, 1.0, r, -1.0, eps2); }
+double psi(Limiter lim, double r, double eps2 = 0.0) { return evtol::mgfv::limiter_value(lim, 1.0, r, -1.0, eps2); }
 
 /// r = 0, 0.01, ..., 6 and a few large ratios.
 std::vector<double> ratios() {
@@ -89,11 +89,11 @@ TEST_CASE("Venkatakrishnan tends to its eps = 0 form and to 1 for large eps", "[
 
 TEST_CASE("Every limiter gives 1 where there is nothing to limit", "[mgfv][limiter]") {
   for (const auto lim : all) {
-    CHECK(mgfv::limiter_value(lim, 0.0, 0.3, -0.2) == 1.0);
-    CHECK(mgfv::limiter_value(lim, 0.0, 0.0, 0.0, 0.01) == 1.0);
+    CHECK(evtol::mgfv::limiter_value(lim, 0.0, 0.3, -0.2) == 1.0);
+    CHECK(evtol::mgfv::limiter_value(lim, 0.0, 0.0, 0.0, 0.01) == 1.0);
   }
   for (const double d2 : {-3.0, -0.1, 0.2, 5.0}) {
-    CHECK(mgfv::limiter_value(Limiter::none, d2, 0.0, 0.0) == 1.0);
+    CHECK(evtol::mgfv::limiter_value(Limiter::none, d2, 0.0, 0.0) == 1.0);
   }
 }
 
@@ -107,7 +107,7 @@ TEST_CASE("Limiters are monotone in r, bounded by min(1, r), and mirror for delt
       CHECK(v <= std::min(1.0, r) * (1.0 + 1e-15));
       previous = v;
       // delta2 < 0 uses delta_min: psi(-d2, -dmin, -dmax) = psi(d2, dmax, dmin).
-      CHECK(mgfv::limiter_value(lim, -0.7, 0.4, -0.7 * r) == Approx(mgfv::limiter_value(lim, 0.7, 0.7 * r, -0.4)).epsilon(1e-15));
+      CHECK(evtol::mgfv::limiter_value(lim, -0.7, 0.4, -0.7 * r) == Approx(evtol::mgfv::limiter_value(lim, 0.7, 0.7 * r, -0.4)).epsilon(1e-15));
     }
   }
   // With eps2 > 0, Venkatakrishnan stays monotone in r and is 1 from r = 2 on.
@@ -138,7 +138,7 @@ TEST_CASE("The limited face value stays within the neighbour bounds", "[mgfv][li
         const double hi = qi + dmax;
         const double tol = 1e-15;
         for (const auto lim : {Limiter::barth_jespersen, Limiter::venkatakrishnan, Limiter::van_leer_recast}) {
-          const double v = mgfv::limiter_value(lim, d2, dmax, dmin);
+          const double v = evtol::mgfv::limiter_value(lim, d2, dmax, dmin);
           REQUIRE(v >= 0.0);
           REQUIRE(v <= 1.0);
           const double qf = qi + v * d2;
@@ -146,13 +146,13 @@ TEST_CASE("The limited face value stays within the neighbour bounds", "[mgfv][li
           CHECK(qf <= hi + tol);
         }
         for (const double eps2 : {1e-6, 1e-3, 0.1}) {
-          const double v = mgfv::limiter_value(Limiter::venkatakrishnan, d2, dmax, dmin, eps2);
+          const double v = evtol::mgfv::limiter_value(Limiter::venkatakrishnan, d2, dmax, dmin, eps2);
           const double overshoot_bound = std::sqrt(eps2) / (2.0 * std::sqrt(2.0));
           CHECK(v <= 1.0);
           CHECK(qi + v * d2 >= lo - overshoot_bound - tol);
           CHECK(qi + v * d2 <= hi + overshoot_bound + tol);
         }
-        CHECK(mgfv::limiter_value(Limiter::none, d2, dmax, dmin) == 1.0);
+        CHECK(evtol::mgfv::limiter_value(Limiter::none, d2, dmax, dmin) == 1.0);
       }
     }
   }

@@ -10,11 +10,11 @@
 TEST_CASE("the library logger is silent until one is injected", "[mgfv][log]") {
   std::ostringstream captured;
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
-  mgfv::logger().info("dropped");
-  mgfv::set_logger(std::make_shared<spdlog::logger>("test", sink));
-  mgfv::logger().info("kept {}", 42);
-  mgfv::set_logger(nullptr);
-  mgfv::logger().info("dropped again");
+  evtol::mgfv::logger().info("dropped");
+  evtol::mgfv::set_logger(std::make_shared<spdlog::logger>("test", sink));
+  evtol::mgfv::logger().info("kept {}", 42);
+  evtol::mgfv::set_logger(nullptr);
+  evtol::mgfv::logger().info("dropped again");
   CHECK(captured.str().find("kept 42") != std::string::npos);
   CHECK(captured.str().find("dropped") == std::string::npos);
 }

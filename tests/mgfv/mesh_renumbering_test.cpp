@@ -20,12 +20,12 @@
 
 namespace {
 
-using mgfv::Index;
+using evtol::mgfv::Index;
 
 // face key -> tag, over all faces (interior faces with no_tag)
-std::map<mgfv::FaceKey, Index> face_set(const mgfv::Mesh& m) {
-  std::map<mgfv::FaceKey, Index> s;
-  for (Index f = 0; f < m.num_faces(); ++f) s.emplace(mgfv::face_key(m.face_nodes(f)), m.face_tag(f));
+std::map<evtol::mgfv::FaceKey, Index> face_set(const evtol::mgfv::Mesh& m) {
+  std::map<evtol::mgfv::FaceKey, Index> s;
+  for (Index f = 0; f < m.num_faces(); ++f) s.emplace(evtol::mgfv::face_key(m.face_nodes(f)), m.face_tag(f));
   return s;
 }
 
@@ -37,25 +37,25 @@ bool is_permutation_of_cells(const std::vector<Index>& p, Index n) {
   return sorted == iota;
 }
 
-void check_renumbering(mgfv::Mesh& m) {
+void check_renumbering(evtol::mgfv::Mesh& m) {
   const auto before_faces = face_set(m);
-  const auto before_volume = mgfv::cell_geometry(m, m.nodes()).volume;
-  const Index bandwidth = mgfv::cell_bandwidth(m);
-  const auto r = mgfv::renumber_cells(m);
+  const auto before_volume = evtol::mgfv::cell_geometry(m, m.nodes()).volume;
+  const Index bandwidth = evtol::mgfv::cell_bandwidth(m);
+  const auto r = evtol::mgfv::renumber_cells(m);
   REQUIRE(is_permutation_of_cells(r.new_to_old, m.num_cells()));
   for (Index c = 0; c < m.num_cells(); ++c) {
     REQUIRE(r.old_to_new[static_cast<std::size_t>(r.new_to_old[static_cast<std::size_t>(c)])] == c);
   }
   CHECK(r.bandwidth_before == bandwidth);
-  CHECK(r.bandwidth_after == mgfv::cell_bandwidth(m));
+  CHECK(r.bandwidth_after == evtol::mgfv::cell_bandwidth(m));
   CHECK(r.bandwidth_after <= r.bandwidth_before);
   CHECK(face_set(m) == before_faces);
-  const auto after_volume = mgfv::cell_geometry(m, m.nodes()).volume;
+  const auto after_volume = evtol::mgfv::cell_geometry(m, m.nodes()).volume;
   for (Index c = 0; c < m.num_cells(); ++c) {
     CHECK(after_volume[static_cast<std::size_t>(c)] ==
           Approx(before_volume[static_cast<std::size_t>(r.new_to_old[static_cast<std::size_t>(c)])]).epsilon(1e-14));
   }
-  CHECK_NOTHROW(mgfv::check_mesh(m));
+  CHECK_NOTHROW(evtol::mgfv::check_mesh(m));
 }
 
 std::vector<Index> shuffled(Index n, unsigned seed) {
@@ -69,31 +69,31 @@ std::vector<Index> shuffled(Index n, unsigned seed) {
 }  // namespace
 
 TEST_CASE("renumbering a shuffled mesh narrows the bandwidth and keeps the mesh", "[mgfv][mesh][renumbering]") {
-  auto m = mgfv::box_tetrahedra(5, 4, 4);
-  mgfv::jitter(m, 0.2, 5);
+  auto m = evtol::mgfv::box_tetrahedra(5, 4, 4);
+  evtol::mgfv::jitter(m, 0.2, 5);
   m.permute_cells(shuffled(m.num_cells(), 42));
-  const Index shuffled_bandwidth = mgfv::cell_bandwidth(m);
+  const Index shuffled_bandwidth = evtol::mgfv::cell_bandwidth(m);
   check_renumbering(m);
-  CHECK(mgfv::cell_bandwidth(m) < shuffled_bandwidth / 4);
+  CHECK(evtol::mgfv::cell_bandwidth(m) < shuffled_bandwidth / 4);
 
-  auto mixed = mgfv::box_mixed(5, 4, 3);
+  auto mixed = evtol::mgfv::box_mixed(5, 4, 3);
   mixed.permute_cells(shuffled(mixed.num_cells(), 7));
-  const Index mixed_shuffled = mgfv::cell_bandwidth(mixed);
+  const Index mixed_shuffled = evtol::mgfv::cell_bandwidth(mixed);
   check_renumbering(mixed);
-  CHECK(mgfv::cell_bandwidth(mixed) < mixed_shuffled);
+  CHECK(evtol::mgfv::cell_bandwidth(mixed) < mixed_shuffled);
 }
 
 TEST_CASE("renumbering never widens the bandwidth of an ordered mesh", "[mgfv][mesh][renumbering]") {
-  for (auto m : {mgfv::box_hexahedra(6, 6, 6), mgfv::box_hexahedra(12, 3, 2), mgfv::box_tetrahedra(3, 3, 3)}) {
+  for (auto m : {evtol::mgfv::box_hexahedra(6, 6, 6), evtol::mgfv::box_hexahedra(12, 3, 2), evtol::mgfv::box_tetrahedra(3, 3, 3)}) {
     check_renumbering(m);
   }
 }
 
 TEST_CASE("renumbering handles disconnected meshes and logs the bandwidth", "[mgfv][mesh][renumbering]") {
   // two separate boxes in one mesh
-  auto m = mgfv::box_hexahedra(3, 3, 3);
+  auto m = evtol::mgfv::box_hexahedra(3, 3, 3);
   const Index offset = m.num_nodes();
-  const auto other = mgfv::box_hexahedra(2, 2, 2, Eigen::Vector3d::Ones(), Eigen::Vector3d(5, 0, 0));
+  const auto other = evtol::mgfv::box_hexahedra(2, 2, 2, Eigen::Vector3d::Ones(), Eigen::Vector3d(5, 0, 0));
   for (Index v = 0; v < other.num_nodes(); ++v) m.add_node(other.nodes()[v]);
   for (Index c = 0; c < other.num_cells(); ++c) {
     std::vector<Index> nodes;
@@ -109,12 +109,12 @@ TEST_CASE("renumbering handles disconnected meshes and logs the bandwidth", "[mg
   m.permute_cells(shuffled(m.num_cells(), 3));
 
   std::ostringstream captured;
-  mgfv::set_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(captured)));
-  const auto r = mgfv::renumber_cells(m);
-  mgfv::set_logger(nullptr);
+  evtol::mgfv::set_logger(std::make_shared<spdlog::logger>("test", std::make_shared<spdlog::sinks::ostream_sink_mt>(captured)));
+  const auto r = evtol::mgfv::renumber_cells(m);
+  evtol::mgfv::set_logger(nullptr);
   CHECK(r.applied);
   CHECK(r.bandwidth_after < r.bandwidth_before);
   CHECK_THAT(captured.str(), Catch::Matchers::Contains("bandwidth " + std::to_string(r.bandwidth_before) + " -> " +
                                                        std::to_string(r.bandwidth_after)));
-  CHECK(mgfv::check_mesh(m).total_volume == Approx(2.0).epsilon(1e-14));
+  CHECK(evtol::mgfv::check_mesh(m).total_volume == Approx(2.0).epsilon(1e-14));
 }

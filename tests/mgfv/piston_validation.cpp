@@ -41,14 +41,14 @@ struct Profile {
   std::vector<double> x, rho, u, p, volume;
 };
 
-Profile cross_section_means(const mgfv::IdealGas& gas, const mgfv::States& q, const mgfv::StepGeometry& g, int nx,
+Profile cross_section_means(const evtol::mgfv::IdealGas& gas, const evtol::mgfv::States& q, const evtol::mgfv::StepGeometry& g, int nx,
                             int cells_per_cube) {
   Profile pr;
   for (auto* v : {&pr.x, &pr.rho, &pr.u, &pr.p, &pr.volume}) v->assign(static_cast<std::size_t>(nx), 0.0);
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const auto i = static_cast<std::size_t>((c / cells_per_cube) % nx);
     const double v = g.volume_new[static_cast<std::size_t>(c)];
-    const mgfv::Primitive w = gas.primitive(q.col(c));
+    const evtol::mgfv::Primitive w = gas.primitive(q.col(c));
     pr.x[i] += v * g.cell_centre(0, c);
     pr.rho[i] += v * w.rho;
     pr.u[i] += v * w.u.x();
@@ -86,15 +86,15 @@ struct PistonResult {
 PistonResult run_piston(bool tetrahedra, int nx) {
   const double width = 2.0 * tube_length / nx;  // 2 x 2 cells across, about cubic
   const Eigen::Vector3d lengths(tube_length, width, width);
-  mgfv::Mesh mesh = tetrahedra ? mgfv::box_tetrahedra(nx, 2, 2, lengths) : mgfv::box_hexahedra(nx, 2, 2, lengths);
+  evtol::mgfv::Mesh mesh = tetrahedra ? evtol::mgfv::box_tetrahedra(nx, 2, 2, lengths) : evtol::mgfv::box_hexahedra(nx, 2, 2, lengths);
   const int per_cube = tetrahedra ? 6 : 1;
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive rest = mgfv::still_air(gas);  // rho 1, p 1/gamma, c 1
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, mgfv::OperatorSettings{});
-  const Eigen::Matrix3Xd x0 = mgfv::node_positions(mesh.nodes());
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive rest = evtol::mgfv::still_air(gas);  // rho 1, p 1/gamma, c 1
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, evtol::mgfv::OperatorSettings{});
+  const Eigen::Matrix3Xd x0 = evtol::mgfv::node_positions(mesh.nodes());
 
-  mgfv::States q(5, mesh.num_cells());
+  evtol::mgfv::States q(5, mesh.num_cells());
   for (Eigen::Index c = 0; c < q.cols(); ++c) q.col(c) = gas.conserved(rest);
 
   // Exact values (c0 = 1).
@@ -107,7 +107,7 @@ PistonResult run_piston(bool tetrahedra, int nx) {
   const double dt = 0.4 * tube_length / nx;  // Courant number about 0.9 on u + c behind the shock
   const double t1 = 0.2, t2 = 0.55;          // shock at 0.27 and 0.74; piston at 0.10 and 0.275
   const int n1 = static_cast<int>(std::lround(t1 / dt)), n2 = static_cast<int>(std::lround(t2 / dt));
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.cfl = 3.0;
   inner.max_iterations = 40;
   inner.relative_drop = 1e-4;
@@ -115,17 +115,17 @@ PistonResult run_piston(bool tetrahedra, int nx) {
   PistonResult res;
   double mass0 = 0.0;
   {
-    const auto g0 = mgfv::step_geometry(op.topology(), x0, x0);
+    const auto g0 = evtol::mgfv::step_geometry(op.topology(), x0, x0);
     for (Eigen::Index c = 0; c < q.cols(); ++c) mass0 += g0.volume_new[static_cast<std::size_t>(c)] * q(0, c);
   }
   double shock1 = 0.0, shock2 = 0.0;
-  mgfv::States r;
+  evtol::mgfv::States r;
   double mass = mass0;
   for (int s = 0; s < n2; ++s) {
     op.begin_step(piston_nodes(x0, s * dt), piston_nodes(x0, (s + 1) * dt), dt, q);
-    const mgfv::States q_old = q;
-    const mgfv::InnerReport rep = mgfv::solve_step(op, q, inner);
-    if (rep.stop == mgfv::InnerStop::iteration_cap) ++res.capped_steps;
+    const evtol::mgfv::States q_old = q;
+    const evtol::mgfv::InnerReport rep = evtol::mgfv::solve_step(op, q, inner);
+    if (rep.stop == evtol::mgfv::InnerStop::iteration_cap) ++res.capped_steps;
     res.mean_iterations += static_cast<double>(rep.iterations) / n2;
     // Mass: V^{n+1} rho^{n+1} - V^n rho^n summed = sum V R (interior fluxes cancel; the wall
     // mass fluxes are zero up to round-off).
@@ -143,7 +143,7 @@ PistonResult run_piston(bool tetrahedra, int nx) {
     if (s + 1 == n1 || s + 1 == n2) {
       // Cell centres and volumes at t^{n+1} (the operator's centres are those of the half level).
       const Eigen::Matrix3Xd xn = piston_nodes(x0, (s + 1) * dt);
-      const Profile pr = cross_section_means(gas, q, mgfv::step_geometry(op.topology(), xn, xn), nx, per_cube);
+      const Profile pr = cross_section_means(gas, q, evtol::mgfv::step_geometry(op.topology(), xn, xn), nx, per_cube);
       (s + 1 == n1 ? shock1 : shock2) = crossing(pr, level);
       if (s + 1 == n2) {
         // The plateau: the middle half between the piston and the shock.
@@ -175,7 +175,7 @@ TEST_CASE("a piston at 0.5 c0 drives the shock of the exact shock relations", "[
   const int nx = tets ? 100 : 200;
   CAPTURE(tets, nx);
   const PistonResult res = run_piston(tets, nx);
-  const double gm = mgfv::IdealGas{}.gamma;
+  const double gm = evtol::mgfv::IdealGas{}.gamma;
   const double k = (gm + 1.0) * piston_speed / 4.0;
   const double ms = k + std::sqrt(1.0 + k * k);
   const double p_ratio = 1.0 + 2.0 * gm * (ms * ms - 1.0) / (gm + 1.0);

@@ -12,12 +12,12 @@
 
 namespace {
 
-using mgfv::Conserved;
-using mgfv::Primitive;
+using evtol::mgfv::Conserved;
+using evtol::mgfv::Primitive;
 using Vec3 = Eigen::Vector3d;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
 
-const mgfv::IdealGas gas{};
+const evtol::mgfv::IdealGas gas{};
 const double gamma_ = gas.gamma;
 
 /// Largest component difference relative to the size of the reference (at least 1).
@@ -63,7 +63,7 @@ Mat5 normal_jacobian(const Vec3& u, double H, const Vec3& n) {
 }
 
 /// Right eigenvectors at a Roe state: columns u-c, u (entropy), u+c, two shear waves.
-Mat5 eigenvectors(const mgfv::RoeAverage& a, const Vec3& n) {
+Mat5 eigenvectors(const evtol::mgfv::RoeAverage& a, const Vec3& n) {
   const double un = a.u.dot(n);
   const auto t = tangents(n);
   Mat5 r;
@@ -83,14 +83,14 @@ const Primitive sub_right{0.6, Vec3(-0.1, 0.25, 0.4), 0.45};
 
 TEST_CASE("Roe flux is consistent: equal states give the physical moving-face flux", "[mgfv][roe]") {
   const std::array<Primitive, 4> states = {
-      mgfv::still_air(gas),
+      evtol::mgfv::still_air(gas),
       Primitive{1.3, Vec3(0.2, -0.4, 0.7), 0.9},                 // subsonic
       Primitive{0.8, Vec3(2.1, -1.2, 0.9), 0.5},                 // supersonic (|u| ~ 2.6, c ~ 0.94)
       Primitive{2.0, Vec3(-0.01, 0.02, 0.005), 1.0 / 1.4 * 2}};  // low Mach
   for (const auto& w : states) {
     for (const auto& n : normals) {
       for (const double vgn : {0.0, 0.37, -1.9}) {
-        CHECK(rel_diff(mgfv::roe_flux(gas, w, w, n, vgn), physical(w, n, vgn)) <= 1e-14);
+        CHECK(rel_diff(evtol::mgfv::roe_flux(gas, w, w, n, vgn), physical(w, n, vgn)) <= 1e-14);
       }
     }
   }
@@ -106,9 +106,9 @@ TEST_CASE("Roe flux is antisymmetric: F(L, R; n, v) = -F(R, L; -n, -v)", "[mgfv]
     for (const auto& n : normals) {
       for (const double vgn : {0.0, 0.6, -0.25}) {
         for (const double fix : {0.0, 0.1, 0.3}) {
-          const mgfv::RoeSettings s{fix};
-          const Conserved f = mgfv::roe_flux(gas, pair[0], pair[1], n, vgn, s);
-          const Conserved g = mgfv::roe_flux(gas, pair[1], pair[0], -n, -vgn, s);
+          const evtol::mgfv::RoeSettings s{fix};
+          const Conserved f = evtol::mgfv::roe_flux(gas, pair[0], pair[1], n, vgn, s);
+          const Conserved g = evtol::mgfv::roe_flux(gas, pair[1], pair[0], -n, -vgn, s);
           CHECK((f + g).cwiseAbs().maxCoeff() <= 1e-15 * std::max(1.0, f.cwiseAbs().maxCoeff()));
         }
       }
@@ -124,12 +124,12 @@ TEST_CASE("Roe flux upwinds flow that is supersonic relative to the face", "[mgf
         // Relative normal Mach numbers about 3 on both sides, same sign; tangential jumps too.
         const Primitive l{1.0, (sign * 3.2 + vgn) * n + 0.4 * t[0], 0.7};
         const Primitive r{1.3, (sign * 2.9 + vgn) * n - 0.3 * t[1], 0.9};
-        const mgfv::RoeAverage a = mgfv::roe_average(gas, l, r);
+        const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, l, r);
         const double theta = a.u.dot(n) - vgn;
-        const double delta = mgfv::RoeSettings{}.entropy_fix * (std::abs(theta) + a.c);
+        const double delta = evtol::mgfv::RoeSettings{}.entropy_fix * (std::abs(theta) + a.c);
         REQUIRE(std::abs(theta) - a.c > delta);  // no wave in the entropy-fix band
         const Conserved upwind = sign > 0 ? physical(l, n, vgn) : physical(r, n, vgn);
-        CHECK(rel_diff(mgfv::roe_flux(gas, l, r, n, vgn), upwind) <= 1e-14);
+        CHECK(rel_diff(evtol::mgfv::roe_flux(gas, l, r, n, vgn), upwind) <= 1e-14);
       }
     }
   }
@@ -137,7 +137,7 @@ TEST_CASE("Roe flux upwinds flow that is supersonic relative to the face", "[mgf
 
 TEST_CASE("Roe average satisfies the Roe property A~ (qR - qL) = F_n(qR) - F_n(qL)", "[mgfv][roe]") {
   for (const auto& n : normals) {
-    const mgfv::RoeAverage a = mgfv::roe_average(gas, sub_left, sub_right);
+    const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, sub_left, sub_right);
     CHECK(a.c2 == Approx((gamma_ - 1.0) * (a.H - 0.5 * a.u.squaredNorm())).epsilon(1e-14));
     const Conserved dq = gas.conserved(sub_right) - gas.conserved(sub_left);
     const Conserved df = physical(sub_right, n, 0.0) - physical(sub_left, n, 0.0);
@@ -149,7 +149,7 @@ TEST_CASE("Roe average satisfies the Roe property A~ (qR - qL) = F_n(qR) - F_n(q
 TEST_CASE("Roe dissipation equals |A~ - v I| dq from the explicit eigen-decomposition", "[mgfv][roe]") {
   for (const auto& n : normals) {
     for (const double vgn : {0.0, 0.21, -0.7}) {
-      const mgfv::RoeAverage a = mgfv::roe_average(gas, sub_left, sub_right);
+      const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, sub_left, sub_right);
       const double un = a.u.dot(n);
       const Mat5 jac = normal_jacobian(a.u, a.H, n);
       const Mat5 r = eigenvectors(a, n);
@@ -162,12 +162,12 @@ TEST_CASE("Roe dissipation equals |A~ - v I| dq from the explicit eigen-decompos
       const Conserved dq = gas.conserved(sub_right) - gas.conserved(sub_left);
       const Conserved expected =
           0.5 * (physical(sub_left, n, vgn) + physical(sub_right, n, vgn)) - 0.5 * abs_a * dq;
-      CHECK(rel_diff(mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {0.0}), expected) <= 1e-13);
+      CHECK(rel_diff(evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {0.0}), expected) <= 1e-13);
       // Where no acoustic wave sits within the default fix band, the default flux is the same.
       const double theta = un - vgn;
-      const double delta = mgfv::RoeSettings{}.entropy_fix * (std::abs(theta) + a.c);
+      const double delta = evtol::mgfv::RoeSettings{}.entropy_fix * (std::abs(theta) + a.c);
       if (std::abs(theta - a.c) >= delta && std::abs(theta + a.c) >= delta) {
-        CHECK(rel_diff(mgfv::roe_flux(gas, sub_left, sub_right, n, vgn), expected) <= 1e-13);
+        CHECK(rel_diff(evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, vgn), expected) <= 1e-13);
       }
     }
   }
@@ -177,12 +177,12 @@ TEST_CASE("A face outrunning every wave sees the upwind flux for any pair of sta
   // F = F(qL) when every shifted eigenvalue is positive is the Roe property in its moving form:
   // sum_k (lambda_k - v) alpha_k r_k = F(qR) - F(qL) - v (qR - qL).
   for (const auto& n : normals) {
-    const mgfv::RoeAverage a = mgfv::roe_average(gas, sub_left, sub_right);
+    const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, sub_left, sub_right);
     const double un = a.u.dot(n);
     const double back = un - 4.0 * a.c;   // the face recedes: all lambda - v >= 3 c~ > 0
     const double ahead = un + 4.0 * a.c;  // the face advances: all lambda - v <= -3 c~ < 0
-    CHECK(rel_diff(mgfv::roe_flux(gas, sub_left, sub_right, n, back), physical(sub_left, n, back)) <= 1e-14);
-    CHECK(rel_diff(mgfv::roe_flux(gas, sub_left, sub_right, n, ahead), physical(sub_right, n, ahead)) <= 1e-14);
+    CHECK(rel_diff(evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, back), physical(sub_left, n, back)) <= 1e-14);
+    CHECK(rel_diff(evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, ahead), physical(sub_right, n, ahead)) <= 1e-14);
   }
 }
 
@@ -195,7 +195,7 @@ TEST_CASE("A slip surface moving with the face carries only pressure and its wor
       const Primitive r{0.7, vgn * n - 0.2 * t[0] + 0.5 * t[1], p};
       Conserved expected;
       expected << 0.0, p * n, p * vgn;
-      CHECK(rel_diff(mgfv::roe_flux(gas, l, r, n, vgn), expected) <= 1e-15);
+      CHECK(rel_diff(evtol::mgfv::roe_flux(gas, l, r, n, vgn), expected) <= 1e-15);
     }
   }
 }
@@ -206,7 +206,7 @@ TEST_CASE("A mirrored ghost state (moving slip wall) gives a pressure-only flux"
       const Primitive in{1.1, Vec3(0.35, -0.2, 0.15), 0.75};
       const Vec3 ug = in.u - 2.0 * (in.u - vw * n).dot(n) * n;
       const Primitive ghost{in.rho, ug, in.p};
-      const Conserved f = mgfv::roe_flux(gas, in, ghost, n, vw);
+      const Conserved f = evtol::mgfv::roe_flux(gas, in, ghost, n, vw);
       const double wall_pressure = f.segment<3>(1).dot(n);
       CHECK(std::abs(f[0]) <= 1e-15);
       CHECK((f.segment<3>(1) - wall_pressure * n).norm() <= 1e-15);
@@ -223,7 +223,7 @@ TEST_CASE("Roe resolves a contact discontinuity exactly", "[mgfv][roe]") {
     // At rest on a fixed face: no mass or energy crosses, momentum is pure pressure.
     const Primitive l{1.0, Vec3::Zero(), p};
     const Primitive r{0.125, Vec3::Zero(), p};
-    const Conserved f = mgfv::roe_flux(gas, l, r, n, 0.0);
+    const Conserved f = evtol::mgfv::roe_flux(gas, l, r, n, 0.0);
     CHECK(f[0] == 0.0);
     CHECK(f[4] == 0.0);
     CHECK((f.segment<3>(1) - p * n).norm() <= 1e-15);
@@ -233,20 +233,20 @@ TEST_CASE("Roe resolves a contact discontinuity exactly", "[mgfv][roe]") {
       const Primitive lc{1.0, un * n + 0.2 * t[0], p};
       const Primitive rc{0.125, un * n - 0.4 * t[1], p};
       const Conserved upwind = un > 0.0 ? physical(lc, n, 0.0) : physical(rc, n, 0.0);
-      CHECK(rel_diff(mgfv::roe_flux(gas, lc, rc, n, 0.0), upwind) <= 1e-15);
+      CHECK(rel_diff(evtol::mgfv::roe_flux(gas, lc, rc, n, 0.0), upwind) <= 1e-15);
     }
   }
 }
 
 TEST_CASE("An exact Rankine-Hugoniot shock is carried by one wave", "[mgfv][roe]") {
   const ShockStates s;
-  const mgfv::RoeSettings no_fix{0.0};
+  const evtol::mgfv::RoeSettings no_fix{0.0};
   SECTION("stationary Mach 2 normal shock on a fixed face") {
     const Vec3 n = Vec3::UnitX();
     const Primitive l{s.rho1, s.theta1 * n, s.p1};
     const Primitive r{s.rho2, s.theta2 * n, s.p2};
     REQUIRE(rel_diff(physical(l, n, 0.0), physical(r, n, 0.0)) <= 1e-15);  // test data: RH holds
-    const Conserved f = mgfv::roe_flux(gas, l, r, n, 0.0, no_fix);
+    const Conserved f = evtol::mgfv::roe_flux(gas, l, r, n, 0.0, no_fix);
     CHECK(rel_diff(f, physical(l, n, 0.0)) <= 1e-14);
     CHECK(rel_diff(f, physical(r, n, 0.0)) <= 1e-14);
   }
@@ -259,9 +259,9 @@ TEST_CASE("An exact Rankine-Hugoniot shock is carried by one wave", "[mgfv][roe]
       const Primitive r{s.rho2, (s.theta2 + speed) * n + ut, s.p2};
       REQUIRE(rel_diff(physical(l, n, speed), physical(r, n, speed)) <= 1e-14);
       // The shock is the theta - c wave and it is at rest relative to the face.
-      const mgfv::RoeAverage a = mgfv::roe_average(gas, l, r);
+      const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, l, r);
       CHECK(std::abs(a.u.dot(n) - speed - a.c) <= 1e-14);
-      const Conserved f = mgfv::roe_flux(gas, l, r, n, speed, no_fix);
+      const Conserved f = evtol::mgfv::roe_flux(gas, l, r, n, speed, no_fix);
       CHECK(rel_diff(f, physical(l, n, speed)) <= 1e-14);
       CHECK(rel_diff(f, physical(r, n, speed)) <= 1e-14);
     }
@@ -270,14 +270,14 @@ TEST_CASE("An exact Rankine-Hugoniot shock is carried by one wave", "[mgfv][roe]
 
 TEST_CASE("Harten's smoothed |lambda|", "[mgfv][roe][entropy]") {
   const double delta = 0.3;
-  CHECK(mgfv::harten_abs(0.0, delta) == Approx(delta / 2).epsilon(1e-15));
-  CHECK(mgfv::harten_abs(-0.1, delta) == Approx((0.01 + 0.09) / 0.6).epsilon(1e-15));
-  CHECK(mgfv::harten_abs(0.1, delta) == mgfv::harten_abs(-0.1, delta));
-  CHECK(mgfv::harten_abs(delta, delta) == delta);          // continuous at the band edge
-  CHECK(mgfv::harten_abs(-0.5, delta) == 0.5);             // outside the band: |lambda|
-  CHECK(mgfv::harten_abs(-0.2, 0.0) == 0.2);               // delta = 0: no fix
+  CHECK(evtol::mgfv::harten_abs(0.0, delta) == Approx(delta / 2).epsilon(1e-15));
+  CHECK(evtol::mgfv::harten_abs(-0.1, delta) == Approx((0.01 + 0.09) / 0.6).epsilon(1e-15));
+  CHECK(evtol::mgfv::harten_abs(0.1, delta) == evtol::mgfv::harten_abs(-0.1, delta));
+  CHECK(evtol::mgfv::harten_abs(delta, delta) == delta);          // continuous at the band edge
+  CHECK(evtol::mgfv::harten_abs(-0.5, delta) == 0.5);             // outside the band: |lambda|
+  CHECK(evtol::mgfv::harten_abs(-0.2, 0.0) == 0.2);               // delta = 0: no fix
   for (double lam = -0.5; lam <= 0.5; lam += 0.01) {
-    CHECK(mgfv::harten_abs(lam, delta) >= std::abs(lam));  // the fix only adds dissipation
+    CHECK(evtol::mgfv::harten_abs(lam, delta) >= std::abs(lam));  // the fix only adds dissipation
   }
 }
 
@@ -291,11 +291,11 @@ TEST_CASE("The entropy fix dissipates a transonic expansion, scaling with delta"
   const Primitive r{s.rho1, s.theta1 * n, s.p1};
   REQUIRE(l.u.dot(n) - gas.sound_speed(l) < 0.0);
   REQUIRE(r.u.dot(n) - gas.sound_speed(r) > 0.0);
-  const mgfv::RoeAverage a = mgfv::roe_average(gas, l, r);
+  const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, l, r);
   const double theta = a.u.dot(n);
   REQUIRE(std::abs(theta - a.c) <= 1e-14);
 
-  const Conserved plain = mgfv::roe_flux(gas, l, r, n, 0.0, {0.0});
+  const Conserved plain = evtol::mgfv::roe_flux(gas, l, r, n, 0.0, {0.0});
   CHECK(rel_diff(plain, physical(l, n, 0.0)) <= 1e-14);  // no dissipation without the fix
 
   // With the fix, wave 1 gets the coefficient delta/2 > 0 and nothing else changes:
@@ -306,14 +306,14 @@ TEST_CASE("The entropy fix dissipates a transonic expansion, scaling with delta"
   r1 << 1.0, a.u - a.c * n, a.H - a.c * theta;
   for (const double fix : {0.05, 0.1, 0.2}) {
     const double delta = fix * (std::abs(theta) + a.c);
-    const Conserved fixed = mgfv::roe_flux(gas, l, r, n, 0.0, {fix});
+    const Conserved fixed = evtol::mgfv::roe_flux(gas, l, r, n, 0.0, {fix});
     const Conserved expected_change = -0.25 * delta * alpha1 * r1;
     CHECK((fixed - plain - expected_change).cwiseAbs().maxCoeff() <= 1e-13 * expected_change.cwiseAbs().maxCoeff());
     CHECK(fixed[0] > plain[0]);  // more mass is drawn out of the dense side: the jump spreads
   }
   // Linear in delta0 at the sonic point.
-  const Conserved d1 = mgfv::roe_flux(gas, l, r, n, 0.0, {0.1}) - plain;
-  const Conserved d2 = mgfv::roe_flux(gas, l, r, n, 0.0, {0.2}) - plain;
+  const Conserved d1 = evtol::mgfv::roe_flux(gas, l, r, n, 0.0, {0.1}) - plain;
+  const Conserved d2 = evtol::mgfv::roe_flux(gas, l, r, n, 0.0, {0.2}) - plain;
   CHECK((d2 - 2.0 * d1).cwiseAbs().maxCoeff() <= 1e-12 * d1.cwiseAbs().maxCoeff());
 }
 
@@ -322,7 +322,7 @@ TEST_CASE("Inside the fix band the smoothed |lambda| is used for the acoustic wa
   // (eta^2 + delta^2)/(2 delta) = 5 eta/4, so the flux changes by -(eta/8) alpha_1 r_1.
   const double fix = 0.1;
   for (const auto& n : normals) {
-    const mgfv::RoeAverage a = mgfv::roe_average(gas, sub_left, sub_right);
+    const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, sub_left, sub_right);
     const double un = a.u.dot(n);
     const double eta = fix * a.c / (1.0 - 0.5 * fix);  // solves eta = fix (|c~ + eta| + c~)/2
     const double vgn = un - a.c - eta;
@@ -330,8 +330,8 @@ TEST_CASE("Inside the fix band the smoothed |lambda| is used for the acoustic wa
         ((sub_right.p - sub_left.p) - a.rho * a.c * (sub_right.u - sub_left.u).dot(n)) / (2.0 * a.c2);
     Conserved r1;
     r1 << 1.0, a.u - a.c * n, a.H - a.c * un;
-    const Conserved change = mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {fix}) -
-                             mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {0.0});
+    const Conserved change = evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {fix}) -
+                             evtol::mgfv::roe_flux(gas, sub_left, sub_right, n, vgn, {0.0});
     const Conserved expected = -(eta / 8.0) * alpha1 * r1;
     CHECK((change - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
   }
@@ -344,7 +344,7 @@ TEST_CASE("The entropy fix leaves low-Mach subsonic faces alone", "[mgfv][roe][e
   const Primitive r{0.98, Vec3(-0.01, 0.015, 0.0), 0.99 / 1.4};
   for (const auto& n : normals) {
     for (const double vgn : {0.0, 0.01}) {
-      CHECK(rel_diff(mgfv::roe_flux(gas, l, r, n, vgn, {0.2}), mgfv::roe_flux(gas, l, r, n, vgn, {0.0})) == 0.0);
+      CHECK(rel_diff(evtol::mgfv::roe_flux(gas, l, r, n, vgn, {0.2}), evtol::mgfv::roe_flux(gas, l, r, n, vgn, {0.0})) == 0.0);
     }
   }
 }
@@ -353,13 +353,13 @@ TEST_CASE("max_wave_speed bounds |u.n - v| + c of both sides and of the Roe stat
   for (const auto& n : normals) {
     for (const double vgn : {0.0, 0.8, -0.4}) {
       const Primitive w{1.3, Vec3(0.2, -0.4, 0.7), 0.9};
-      CHECK(mgfv::max_wave_speed(gas, w, w, n, vgn) ==
+      CHECK(evtol::mgfv::max_wave_speed(gas, w, w, n, vgn) ==
             Approx(std::abs(w.u.dot(n) - vgn) + gas.sound_speed(w)).epsilon(1e-14));
-      const mgfv::RoeAverage a = mgfv::roe_average(gas, sub_left, sub_right);
+      const evtol::mgfv::RoeAverage a = evtol::mgfv::roe_average(gas, sub_left, sub_right);
       const double roe = std::abs(a.u.dot(n) - vgn) + a.c;
       const double left = std::abs(sub_left.u.dot(n) - vgn) + gas.sound_speed(sub_left);
       const double right = std::abs(sub_right.u.dot(n) - vgn) + gas.sound_speed(sub_right);
-      CHECK(mgfv::max_wave_speed(gas, sub_left, sub_right, n, vgn) == std::max({roe, left, right}));
+      CHECK(evtol::mgfv::max_wave_speed(gas, sub_left, sub_right, n, vgn) == std::max({roe, left, right}));
     }
   }
 }

@@ -15,32 +15,32 @@ namespace {
 // L1 density error at t = 0.2 on an nx x 2 x 2 tube of length 1 with the interface at 0.5.
 double sod_l1(bool tetrahedra, int nx, bool second_order) {
   const double width = 2.0 / nx;
-  mgfv::Mesh mesh = tetrahedra ? mgfv::box_tetrahedra(nx, 2, 2, Eigen::Vector3d(1.0, width, width))
-                               : mgfv::box_hexahedra(nx, 2, 2, Eigen::Vector3d(1.0, width, width));
-  const mgfv::IdealGas gas{};
-  std::vector<mgfv::BoundaryCondition> bcs(6, mgfv::BoundaryCondition{mgfv::BoundaryKind::slip_wall, {}});
-  mgfv::OperatorSettings settings;
+  evtol::mgfv::Mesh mesh = tetrahedra ? evtol::mgfv::box_tetrahedra(nx, 2, 2, Eigen::Vector3d(1.0, width, width))
+                               : evtol::mgfv::box_hexahedra(nx, 2, 2, Eigen::Vector3d(1.0, width, width));
+  const evtol::mgfv::IdealGas gas{};
+  std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::slip_wall, {}});
+  evtol::mgfv::OperatorSettings settings;
   settings.second_order = second_order;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, settings);
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  mgfv::States q(5, mesh.num_cells());
-  const Eigen::Matrix3Xd centres = mgfv::step_geometry(mgfv::solver_topology(mesh), x, x).cell_centre;
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, settings);
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  evtol::mgfv::States q(5, mesh.num_cells());
+  const Eigen::Matrix3Xd centres = evtol::mgfv::step_geometry(evtol::mgfv::solver_topology(mesh), x, x).cell_centre;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const bool left = centres(0, c) < 0.5;
-    q.col(c) = gas.conserved(left ? mgfv::Primitive{1.0, Eigen::Vector3d::Zero(), 1.0}
-                                  : mgfv::Primitive{0.125, Eigen::Vector3d::Zero(), 0.1});
+    q.col(c) = gas.conserved(left ? evtol::mgfv::Primitive{1.0, Eigen::Vector3d::Zero(), 1.0}
+                                  : evtol::mgfv::Primitive{0.125, Eigen::Vector3d::Zero(), 0.1});
   }
   const double dt = 0.4 / nx;  // Courant number about 0.8 on the fastest wave (shock 1.75 + ...)
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.cfl = 3.0;
   inner.max_iterations = 40;
   inner.relative_drop = 1e-4;
   const int steps = static_cast<int>(std::lround(0.2 / dt));
   for (int s = 0; s < steps; ++s) {
     op.begin_step(x, x, dt, q);
-    (void)mgfv::solve_step(op, q, inner);
+    (void)evtol::mgfv::solve_step(op, q, inner);
   }
-  const mgfv::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gas.gamma);
+  const evtol::mgfv::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, gas.gamma);
   const double t = steps * dt;
   double error = 0.0, volume = 0.0;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {

@@ -45,8 +45,8 @@ Totals totals(const std::vector<Eigen::Vector3d>& x0, const std::vector<Eigen::V
               const std::vector<Tri>& tris) {
   Totals s;
   for (const Tri& t : tris) {
-    const mgfv::SpaceTimeArea st =
-        mgfv::space_time_triangle(x0[t[0]], x0[t[1]], x0[t[2]], x1[t[0]], x1[t[1]], x1[t[2]]);
+    const evtol::mgfv::SpaceTimeArea st =
+        evtol::mgfv::space_time_triangle(x0[t[0]], x0[t[1]], x0[t[2]], x1[t[0]], x1[t[1]], x1[t[2]]);
     s.swept += st.swept_volume;
     s.area += st.mean_area;
   }
@@ -83,7 +83,7 @@ TEST_CASE("a rigid motion sweeps no net volume and keeps the mean normal closed"
 
 TEST_CASE("a translating triangle sweeps its area times the displacement along its normal", "[mgfv][space-time]") {
   const Eigen::Vector3d a(0, 0, 0), b(2, 0, 0), c(0, 3, 0), d(0.3, -0.1, 0.5);
-  const mgfv::SpaceTimeArea st = mgfv::space_time_triangle(a, b, c, a + d, b + d, c + d);
+  const evtol::mgfv::SpaceTimeArea st = evtol::mgfv::space_time_triangle(a, b, c, a + d, b + d, c + d);
   CHECK((st.mean_area - Eigen::Vector3d(0, 0, 3)).norm() <= 1e-15);
   CHECK(st.swept_volume == Approx(3.0 * 0.5).epsilon(1e-15));
 }

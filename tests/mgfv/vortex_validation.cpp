@@ -42,14 +42,14 @@ constexpr double x_start = -0.5;  // the vortex centre at t = 0 (y = 0)
 constexpr double end_time = 2.0;
 constexpr double error_radius = 3.0;
 
-mgfv::Primitive exact_vortex(const mgfv::IdealGas& gas, const Eigen::Vector3d& x, double t) {
+evtol::mgfv::Primitive exact_vortex(const evtol::mgfv::IdealGas& gas, const Eigen::Vector3d& x, double t) {
   const double gm = gas.gamma;
   const double dx = x.x() - x_start - u_inf * t, dy = x.y();
   const double r2 = dx * dx + dy * dy;
   const double a = beta / (2.0 * M_PI) * std::exp(0.5 * (1.0 - r2));
   const double temperature = 1.0 / gm - (gm - 1.0) * beta * beta / (8.0 * gm * M_PI * M_PI) * std::exp(1.0 - r2);
   const double rho = std::pow(gm * temperature, 1.0 / (gm - 1.0));
-  return mgfv::Primitive{rho, Eigen::Vector3d(u_inf - a * dy, a * dx, 0.0), rho * temperature};
+  return evtol::mgfv::Primitive{rho, Eigen::Vector3d(u_inf - a * dy, a * dx, 0.0), rho * temperature};
 }
 
 enum class Cells { hexahedra, tetrahedra, jittered_tetrahedra };
@@ -60,32 +60,32 @@ struct VortexError {
   double mean_iterations = 0.0;
 };
 
-VortexError run_vortex(Cells cells, int n, mgfv::Gradient gradient) {
+VortexError run_vortex(Cells cells, int n, evtol::mgfv::Gradient gradient) {
   const double h = 2.0 * half_width / n;
   const Eigen::Vector3d lengths(2.0 * half_width, 2.0 * half_width, 2.0 * h);
   const Eigen::Vector3d origin(-half_width, -half_width, 0.0);
-  mgfv::Mesh mesh = cells == Cells::hexahedra ? mgfv::box_hexahedra(n, n, 2, lengths, origin)
-                                              : mgfv::box_tetrahedra(n, n, 2, lengths, origin);
-  if (cells == Cells::jittered_tetrahedra) mgfv::jitter(mesh, 0.2, 11);
-  const mgfv::IdealGas gas{};
-  const mgfv::Primitive free_stream{1.0, Eigen::Vector3d(u_inf, 0.0, 0.0), 1.0 / gas.gamma};
-  const mgfv::BoundaryCondition far{mgfv::BoundaryKind::far_field, free_stream};
-  const mgfv::BoundaryCondition mirror{mgfv::BoundaryKind::symmetry, {}};
-  const std::vector<mgfv::BoundaryCondition> bcs = {far, far, far, far, mirror, mirror};  // xmin .. zmax
-  mgfv::OperatorSettings settings;
+  evtol::mgfv::Mesh mesh = cells == Cells::hexahedra ? evtol::mgfv::box_hexahedra(n, n, 2, lengths, origin)
+                                              : evtol::mgfv::box_tetrahedra(n, n, 2, lengths, origin);
+  if (cells == Cells::jittered_tetrahedra) evtol::mgfv::jitter(mesh, 0.2, 11);
+  const evtol::mgfv::IdealGas gas{};
+  const evtol::mgfv::Primitive free_stream{1.0, Eigen::Vector3d(u_inf, 0.0, 0.0), 1.0 / gas.gamma};
+  const evtol::mgfv::BoundaryCondition far{evtol::mgfv::BoundaryKind::far_field, free_stream};
+  const evtol::mgfv::BoundaryCondition mirror{evtol::mgfv::BoundaryKind::symmetry, {}};
+  const std::vector<evtol::mgfv::BoundaryCondition> bcs = {far, far, far, far, mirror, mirror};  // xmin .. zmax
+  evtol::mgfv::OperatorSettings settings;
   settings.second_order = true;
-  settings.limiter = mgfv::Limiter::none;
+  settings.limiter = evtol::mgfv::Limiter::none;
   settings.gradient = gradient;
-  mgfv::EulerOperator op(mgfv::solver_topology(mesh), bcs, settings);
-  const Eigen::Matrix3Xd x = mgfv::node_positions(mesh.nodes());
-  const mgfv::StepGeometry g = mgfv::step_geometry(op.topology(), x, x);
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, settings);
+  const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
+  const evtol::mgfv::StepGeometry g = evtol::mgfv::step_geometry(op.topology(), x, x);
 
-  mgfv::States q(5, mesh.num_cells());
+  evtol::mgfv::States q(5, mesh.num_cells());
   for (Eigen::Index c = 0; c < q.cols(); ++c) q.col(c) = gas.conserved(exact_vortex(gas, g.cell_centre.col(c), 0.0));
 
   const int steps = n / 4;  // dt = 0.8 h: Courant number 1.2 on |u| + c = 1.5
   const double dt = end_time / steps;
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.cfl = 4.0;
   inner.max_iterations = 300;
   inner.relative_drop = 1e-6;
@@ -93,8 +93,8 @@ VortexError run_vortex(Cells cells, int n, mgfv::Gradient gradient) {
   VortexError err;
   for (int s = 0; s < steps; ++s) {
     op.begin_step(x, x, dt, q);
-    const mgfv::InnerReport rep = mgfv::solve_step(op, q, inner);
-    if (rep.stop == mgfv::InnerStop::iteration_cap) ++err.capped_steps;
+    const evtol::mgfv::InnerReport rep = evtol::mgfv::solve_step(op, q, inner);
+    if (rep.stop == evtol::mgfv::InnerStop::iteration_cap) ++err.capped_steps;
     err.mean_iterations += static_cast<double>(rep.iterations) / steps;
   }
   const double t = steps * dt;
@@ -121,8 +121,8 @@ TEST_CASE("an isentropic vortex converges at second order on hexahedra and split
                                                   : "jittered tetrahedra (0.2)";
   // Green–Gauss (the paper's) on hexahedra; on tetrahedra its (w_i + w_j)/2 face values miss a
   // linear field's gradient (the scheme falls to order 1.4 there), so they use least squares.
-  const mgfv::Gradient gradient = cells == Cells::hexahedra ? mgfv::Gradient::green_gauss : mgfv::Gradient::least_squares;
-  CAPTURE(name, n, gradient == mgfv::Gradient::green_gauss);
+  const evtol::mgfv::Gradient gradient = cells == Cells::hexahedra ? evtol::mgfv::Gradient::green_gauss : evtol::mgfv::Gradient::least_squares;
+  CAPTURE(name, n, gradient == evtol::mgfv::Gradient::green_gauss);
   const VortexError coarse = run_vortex(cells, n, gradient);
   const VortexError fine = run_vortex(cells, 2 * n, gradient);
   const double order = std::log(coarse.l1_rho / fine.l1_rho) / std::log(2.0);

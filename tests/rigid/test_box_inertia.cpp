@@ -21,9 +21,9 @@ Eigen::Matrix3d analytic_box_inertia(const Eigen::Vector3d& s, double m) {
 }  // namespace
 
 TEST_CASE("box mass properties are exact", "[rigid][mass]") {
-  const rigid::Surface surface = rigid::box(box_size);
+  const evtol::rigid::Surface surface = evtol::rigid::box(box_size);
   REQUIRE(surface.triangles.rows() == 12);
-  const rigid::MassProperties mp = rigid::mass_properties(surface, box_mass);
+  const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(surface, box_mass);
   const double volume = box_size.prod();
   const Eigen::Matrix3d exact = analytic_box_inertia(box_size, box_mass);
   INFO("inertia\n" << mp.inertia << "\nvolume " << mp.volume);
@@ -36,7 +36,7 @@ TEST_CASE("box mass properties are exact", "[rigid][mass]") {
 
 TEST_CASE("translated box: same inertia about its centroid", "[rigid][mass]") {
   const Eigen::Vector3d offset(120.0, -35.0, 8.25);
-  const rigid::MassProperties mp = rigid::mass_properties(rigid::translated(rigid::box(box_size), offset), box_mass);
+  const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(evtol::rigid::translated(evtol::rigid::box(box_size), offset), box_mass);
   const Eigen::Matrix3d exact = analytic_box_inertia(box_size, box_mass);
   const double error = rigid_test::relative_max_error(mp.inertia, exact);
   INFO("relative inertia error " << error << ", centroid " << mp.centroid.transpose());
@@ -48,8 +48,8 @@ TEST_CASE("translated box: same inertia about its centroid", "[rigid][mass]") {
 TEST_CASE("rotated and translated box: inertia is R I R^T", "[rigid][mass]") {
   const Eigen::Matrix3d r = rigid_test::generic_rotation();
   const Eigen::Vector3d offset(-3.0, 14.0, 0.5);
-  const rigid::Surface surface = rigid::transformed(rigid::box(box_size), r, offset);
-  const rigid::MassProperties mp = rigid::mass_properties(surface, box_mass);
+  const evtol::rigid::Surface surface = evtol::rigid::transformed(evtol::rigid::box(box_size), r, offset);
+  const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(surface, box_mass);
   const Eigen::Matrix3d exact = r * analytic_box_inertia(box_size, box_mass) * r.transpose();
   const double error = rigid_test::relative_max_error(mp.inertia, exact);
   INFO("relative inertia error " << error << "\ncomputed\n" << mp.inertia << "\nexact\n" << exact);
@@ -73,12 +73,12 @@ TEST_CASE("rotated and translated box: inertia is R I R^T", "[rigid][mass]") {
 }
 
 TEST_CASE("model_from_surface scales the box to the mass", "[rigid][mass]") {
-  const rigid::Model model = rigid::model_from_surface(rigid::box(box_size), 400.0);
+  const evtol::rigid::Model model = evtol::rigid::model_from_surface(evtol::rigid::box(box_size), 400.0);
   CHECK(model.mass() == 400.0);
   CHECK(rigid_test::relative_max_error(model.inertia(), analytic_box_inertia(box_size, 400.0)) <= 1e-12);
 }
 
 TEST_CASE("mass_properties rejects a non-positive mass", "[rigid][mass]") {
-  CHECK_THROWS_AS(rigid::mass_properties(rigid::box(box_size), 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(rigid::mass_properties(rigid::box(box_size), -2.0), std::invalid_argument);
+  CHECK_THROWS_AS(evtol::rigid::mass_properties(evtol::rigid::box(box_size), 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(evtol::rigid::mass_properties(evtol::rigid::box(box_size), -2.0), std::invalid_argument);
 }

@@ -11,13 +11,13 @@
 
 namespace {
 
-rigid::Model asymmetric_model() {
+evtol::rigid::Model asymmetric_model() {
   const Eigen::Matrix3d q = rigid_test::generic_rotation();
-  return rigid::Model(1.8, q * Eigen::Vector3d(0.7, 1.3, 1.9).asDiagonal() * q.transpose());
+  return evtol::rigid::Model(1.8, q * Eigen::Vector3d(0.7, 1.3, 1.9).asDiagonal() * q.transpose());
 }
 
-rigid::State initial_state() {
-  rigid::State s;
+evtol::rigid::State initial_state() {
+  evtol::rigid::State s;
   s.position = Eigen::Vector3d(0.1, 0.2, 0.3);
   s.velocity = Eigen::Vector3d(1.0, -0.5, 0.25);
   s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Eigen::Vector3d(1.0, 0.0, 1.0).normalized()));
@@ -26,24 +26,24 @@ rigid::State initial_state() {
 }
 
 // Time-dependent and state-dependent: a body torque, a world force and a damping torque.
-rigid::Wrench forcing(double t, const rigid::State& s) {
+evtol::rigid::Wrench forcing(double t, const evtol::rigid::State& s) {
   const Eigen::Vector3d torque_body =
       Eigen::Vector3d(0.8 * std::sin(2.0 * t), 0.5 * std::cos(3.0 * t), 0.3) - 0.1 * s.angular_velocity;
   const Eigen::Vector3d force_world(std::sin(t), 0.5 - s.velocity.y(), std::cos(2.0 * t));
   // The force is given in the world frame, the torque in the body frame.
-  return rigid::add(rigid::Wrench::in_body(Eigen::Vector3d::Zero(), torque_body), rigid::Wrench::in_world(force_world),
+  return evtol::rigid::add(evtol::rigid::Wrench::in_body(Eigen::Vector3d::Zero(), torque_body), evtol::rigid::Wrench::in_world(force_world),
                     s.orientation);
 }
 
-rigid::State integrate(double dt, int steps) {
-  const rigid::Model model = asymmetric_model();
-  rigid::State s = initial_state();
-  for (int i = 0; i < steps; ++i) s = rigid::step(model, s, i * dt, dt, forcing);
+evtol::rigid::State integrate(double dt, int steps) {
+  const evtol::rigid::Model model = asymmetric_model();
+  evtol::rigid::State s = initial_state();
+  for (int i = 0; i < steps; ++i) s = evtol::rigid::step(model, s, i * dt, dt, forcing);
   return s;
 }
 
-double distance(const rigid::State& a, const rigid::State& b) {
-  const double rotation = rigid::quaternion_log(b.orientation.conjugate() * a.orientation).norm();
+double distance(const evtol::rigid::State& a, const evtol::rigid::State& b) {
+  const double rotation = evtol::rigid::quaternion_log(b.orientation.conjugate() * a.orientation).norm();
   return std::max({(a.position - b.position).norm(), (a.velocity - b.velocity).norm(),
                    (a.angular_velocity - b.angular_velocity).norm(), rotation});
 }
@@ -53,7 +53,7 @@ double distance(const rigid::State& a, const rigid::State& b) {
 TEST_CASE("the step is fourth order on a forced tumbling body", "[rigid][integrator]") {
   constexpr double end_time = 2.0;
   constexpr int coarse_steps = 25;  // dt = 0.08, |ω| dt about 0.2
-  const rigid::State reference = integrate(end_time / (coarse_steps * 128), coarse_steps * 128);
+  const evtol::rigid::State reference = integrate(end_time / (coarse_steps * 128), coarse_steps * 128);
   std::vector<double> error;
   for (int level = 0; level < 4; ++level) {
     const int steps = coarse_steps << level;
@@ -78,13 +78,13 @@ TEST_CASE("the step is fourth order on a forced tumbling body", "[rigid][integra
 }
 
 TEST_CASE("the wrench is evaluated at the RK stage times", "[rigid][integrator]") {
-  const rigid::Model model = asymmetric_model();
+  const evtol::rigid::Model model = asymmetric_model();
   std::vector<double> times;
-  const rigid::WrenchFunction record = [&times](double t, const rigid::State&) {
+  const evtol::rigid::WrenchFunction record = [&times](double t, const evtol::rigid::State&) {
     times.push_back(t);
-    return rigid::Wrench::zero();
+    return evtol::rigid::Wrench::zero();
   };
-  rigid::step(model, initial_state(), 1.0, 0.2, record);
+  evtol::rigid::step(model, initial_state(), 1.0, 0.2, record);
   REQUIRE(times.size() == 4);
   CHECK(times[0] == 1.0);
   CHECK(times[1] == Approx(1.1).epsilon(1e-15));
@@ -93,12 +93,12 @@ TEST_CASE("the wrench is evaluated at the RK stage times", "[rigid][integrator]"
 }
 
 TEST_CASE("the orientation stays a unit quaternion", "[rigid][integrator]") {
-  const rigid::Model model = asymmetric_model();
-  rigid::State s = initial_state();
+  const evtol::rigid::Model model = asymmetric_model();
+  evtol::rigid::State s = initial_state();
   s.angular_velocity *= 10.0;  // fast tumbling, large steps: |ω| dt about 0.3
   double worst = 0.0;
   for (int i = 0; i < 100000; ++i) {
-    s = rigid::step(model, s, i * 0.01, 0.01, forcing);
+    s = evtol::rigid::step(model, s, i * 0.01, 0.01, forcing);
     worst = std::max(worst, std::abs(s.orientation.norm() - 1.0));
   }
   INFO("largest | |q| - 1 | " << worst);
@@ -106,6 +106,6 @@ TEST_CASE("the orientation stays a unit quaternion", "[rigid][integrator]") {
 }
 
 TEST_CASE("the step refuses a non-finite time step", "[rigid][integrator]") {
-  const rigid::Model model = asymmetric_model();
-  CHECK_THROWS_AS(rigid::step(model, initial_state(), std::nan(""), rigid::Wrench::zero()), std::invalid_argument);
+  const evtol::rigid::Model model = asymmetric_model();
+  CHECK_THROWS_AS(evtol::rigid::step(model, initial_state(), std::nan(""), evtol::rigid::Wrench::zero()), std::invalid_argument);
 }

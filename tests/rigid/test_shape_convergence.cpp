@@ -12,7 +12,7 @@
 
 namespace {
 
-double longest_edge(const rigid::Surface& s) {
+double longest_edge(const evtol::rigid::Surface& s) {
   double longest = 0.0;
   for (int t = 0; t < s.triangles.rows(); ++t) {
     for (int k = 0; k < 3; ++k) {
@@ -41,8 +41,8 @@ TEST_CASE("icosphere inertia converges at second order to 2/5 m R^2", "[rigid][m
   const double exact_volume = 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
   std::vector<double> moment_error, volume_error, h;
   for (int n = 1; n <= 5; ++n) {
-    const rigid::Surface s = rigid::icosphere(radius, n);
-    const rigid::MassProperties mp = rigid::mass_properties(s, mass);
+    const evtol::rigid::Surface s = evtol::rigid::icosphere(radius, n);
+    const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(s, mass);
     // Icosahedral symmetry makes the tensor exactly isotropic: a check of the integration.
     const Eigen::Matrix3d isotropic = mp.inertia.trace() / 3.0 * Eigen::Matrix3d::Identity();
     CHECK(rigid_test::relative_max_error(mp.inertia, isotropic) <= 1e-13);
@@ -68,7 +68,7 @@ TEST_CASE("cylinder inertia converges at second order to the circular cylinder",
   const double exact_transverse = mass * (3.0 * radius * radius + length * length) / 12.0;
   std::vector<double> axial_error, transverse_error, h;
   for (int segments : {12, 24, 48, 96}) {
-    const rigid::MassProperties mp = rigid::mass_properties(rigid::cylinder(radius, length, segments), mass);
+    const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(evtol::rigid::cylinder(radius, length, segments), mass);
     axial_error.push_back(std::abs(mp.inertia(2, 2) - exact_axial) / exact_axial);
     transverse_error.push_back(std::abs(mp.inertia(0, 0) - exact_transverse) / exact_transverse);
     h.push_back(2.0 * radius * std::sin(std::numbers::pi / segments));  // the polygon's side
@@ -96,7 +96,7 @@ TEST_CASE("cylinder tessellation is exact for the regular prism it is", "[rigid]
         Eigen::Vector3d(mass * (0.5 * polar_per_mass + length * length / 12.0),
                         mass * (0.5 * polar_per_mass + length * length / 12.0), mass * polar_per_mass)
             .asDiagonal();
-    const rigid::MassProperties mp = rigid::mass_properties(rigid::cylinder(radius, length, segments), mass);
+    const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(evtol::rigid::cylinder(radius, length, segments), mass);
     const double area = 0.5 * segments * radius * radius * std::sin(2.0 * std::numbers::pi / segments);
     const double error = rigid_test::relative_max_error(mp.inertia, exact);
     INFO("segments " << segments << ", relative inertia error " << error);

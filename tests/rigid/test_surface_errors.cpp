@@ -11,38 +11,38 @@
 #include "rigid/surface_shapes.hpp"
 
 using Catch::Matchers::Contains;
-using Kind = rigid::SurfaceError::Kind;
+using Kind = evtol::rigid::SurfaceError::Kind;
 
 namespace {
 
 // The SurfaceError that check_closed_surface throws for s (fails the test if none).
-rigid::SurfaceError error_of(const rigid::Surface& s) {
+evtol::rigid::SurfaceError error_of(const evtol::rigid::Surface& s) {
   try {
-    rigid::check_closed_surface(s);
-  } catch (const rigid::SurfaceError& e) {
+    evtol::rigid::check_closed_surface(s);
+  } catch (const evtol::rigid::SurfaceError& e) {
     return e;
   }
   FAIL("check_closed_surface accepted the surface");
-  return rigid::SurfaceError(Kind::degenerate, "not reached: FAIL ends the test case", {}, {});
+  return evtol::rigid::SurfaceError(Kind::degenerate, "not reached: FAIL ends the test case", {}, {});
 }
 
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
-rigid::Surface unit_box() { return rigid::box(Eigen::Vector3d(1.0, 2.0, 3.0)); }
+evtol::rigid::Surface unit_box() { return evtol::rigid::box(Eigen::Vector3d(1.0, 2.0, 3.0)); }
 
 }  // namespace
 
 TEST_CASE("the generated shapes pass the check", "[rigid][surface]") {
-  CHECK(rigid::check_closed_surface(unit_box()) == Approx(6.0).epsilon(1e-15));
-  CHECK(rigid::check_closed_surface(rigid::icosphere(1.0, 2)) > 0.0);
-  CHECK(rigid::check_closed_surface(rigid::cylinder(1.0, 2.0, 7)) > 0.0);
+  CHECK(evtol::rigid::check_closed_surface(unit_box()) == Approx(6.0).epsilon(1e-15));
+  CHECK(evtol::rigid::check_closed_surface(evtol::rigid::icosphere(1.0, 2)) > 0.0);
+  CHECK(evtol::rigid::check_closed_surface(evtol::rigid::cylinder(1.0, 2.0, 7)) > 0.0);
 }
 
 TEST_CASE("an open surface names the edge used once", "[rigid][surface]") {
-  rigid::Surface s = unit_box();
+  evtol::rigid::Surface s = unit_box();
   const Eigen::RowVector3i removed = s.triangles.row(11);
   s.triangles.conservativeResize(11, Eigen::NoChange);
-  const rigid::SurfaceError e = error_of(s);
+  const evtol::rigid::SurfaceError e = error_of(s);
   CAPTURE(e.what());
   CHECK(e.kind() == Kind::open_edge);
   REQUIRE(e.vertices().size() == 2);
@@ -50,13 +50,13 @@ TEST_CASE("an open surface names the edge used once", "[rigid][surface]") {
   CHECK(contains({removed[0], removed[1], removed[2]}, e.vertices()[0]));
   CHECK(contains({removed[0], removed[1], removed[2]}, e.vertices()[1]));
   CHECK_THAT(e.what(), Contains("open surface"));
-  CHECK_THROWS_AS(rigid::mass_properties(s, 1.0), rigid::SurfaceError);
+  CHECK_THROWS_AS(evtol::rigid::mass_properties(s, 1.0), evtol::rigid::SurfaceError);
 }
 
 TEST_CASE("one flipped triangle is an inconsistent orientation", "[rigid][surface]") {
-  rigid::Surface s = unit_box();
+  evtol::rigid::Surface s = unit_box();
   std::swap(s.triangles(5, 1), s.triangles(5, 2));
-  const rigid::SurfaceError e = error_of(s);
+  const evtol::rigid::SurfaceError e = error_of(s);
   CAPTURE(e.what());
   CHECK(e.kind() == Kind::inconsistent_orientation);
   CHECK(contains(e.triangles(), 5));
@@ -65,16 +65,16 @@ TEST_CASE("one flipped triangle is an inconsistent orientation", "[rigid][surfac
 }
 
 TEST_CASE("an inward surface is recognised as such", "[rigid][surface]") {
-  const rigid::SurfaceError e = error_of(rigid::flipped(rigid::icosphere(1.0, 1)));
+  const evtol::rigid::SurfaceError e = error_of(evtol::rigid::flipped(evtol::rigid::icosphere(1.0, 1)));
   CAPTURE(e.what());
   CHECK(e.kind() == Kind::inward);
   CHECK_THAT(e.what(), Contains("inward"));
-  CHECK_THROWS_AS(rigid::model_from_surface(rigid::flipped(unit_box()), 1.0), std::invalid_argument);
+  CHECK_THROWS_AS(evtol::rigid::model_from_surface(evtol::rigid::flipped(unit_box()), 1.0), std::invalid_argument);
 }
 
 TEST_CASE("an edge shared by four triangles is non-manifold", "[rigid][surface]") {
   // Two tetrahedra on opposite sides of the common edge (0, 1), sharing nothing else.
-  rigid::Surface s;
+  evtol::rigid::Surface s;
   s.vertices.resize(6, 3);
   // clang-format off
   s.vertices << 0, 0, 0,  1, 0, 0,  0.5, 1, 0.2,  0.5, 1, -0.2,  0.5, -1, 0.2,  0.5, -1, -0.2;
@@ -95,7 +95,7 @@ TEST_CASE("an edge shared by four triangles is non-manifold", "[rigid][surface]"
     const Eigen::Vector3d centre = t < 4 ? centre_a : centre_b;
     if ((b - a).cross(c - a).dot(a - centre) < 0.0) std::swap(s.triangles(t, 1), s.triangles(t, 2));
   }
-  const rigid::SurfaceError e = error_of(s);
+  const evtol::rigid::SurfaceError e = error_of(s);
   CAPTURE(e.what());
   CHECK(e.kind() == Kind::non_manifold_edge);
   CHECK(e.vertices() == std::vector<int>{0, 1});
@@ -104,26 +104,26 @@ TEST_CASE("an edge shared by four triangles is non-manifold", "[rigid][surface]"
 }
 
 TEST_CASE("degenerate input is refused", "[rigid][surface]") {
-  CHECK(error_of(rigid::Surface{}).kind() == Kind::degenerate);
+  CHECK(error_of(evtol::rigid::Surface{}).kind() == Kind::degenerate);
 
-  rigid::Surface bad_index = unit_box();
+  evtol::rigid::Surface bad_index = unit_box();
   bad_index.triangles(3, 1) = 8;
-  const rigid::SurfaceError e1 = error_of(bad_index);
+  const evtol::rigid::SurfaceError e1 = error_of(bad_index);
   CHECK(e1.kind() == Kind::degenerate);
   CHECK(e1.triangles() == std::vector<int>{3});
 
-  rigid::Surface repeated = unit_box();
+  evtol::rigid::Surface repeated = unit_box();
   repeated.triangles(4, 2) = repeated.triangles(4, 0);
-  const rigid::SurfaceError e2 = error_of(repeated);
+  const evtol::rigid::SurfaceError e2 = error_of(repeated);
   CHECK(e2.kind() == Kind::degenerate);
   CHECK(e2.triangles() == std::vector<int>{4});
 
-  rigid::Surface not_finite = unit_box();
+  evtol::rigid::Surface not_finite = unit_box();
   not_finite.vertices(6, 1) = std::numeric_limits<double>::quiet_NaN();
   CHECK(error_of(not_finite).kind() == Kind::degenerate);
 
   // A tetrahedron with its apex on the edge (0, 1): triangle (0, 1, 3) has zero area.
-  rigid::Surface flat_face;
+  evtol::rigid::Surface flat_face;
   flat_face.vertices.resize(4, 3);
   // clang-format off
   flat_face.vertices << 0, 0, 0,  1, 0, 0,  0, 1, 0,  0.5, 0, 0;
@@ -132,14 +132,14 @@ TEST_CASE("degenerate input is refused", "[rigid][surface]") {
   // clang-format off
   flat_face.triangles << 0, 2, 1,  0, 1, 3,  1, 2, 3,  0, 3, 2;
   // clang-format on
-  const rigid::SurfaceError e3 = error_of(flat_face);
+  const evtol::rigid::SurfaceError e3 = error_of(flat_face);
   CAPTURE(e3.what());
   CHECK(e3.kind() == Kind::degenerate);
   CHECK(e3.triangles() == std::vector<int>{1});
   CHECK_THAT(e3.what(), Contains("zero area"));
 
   // A closed, consistently oriented but flat "pillow": it encloses no volume.
-  rigid::Surface pillow;
+  evtol::rigid::Surface pillow;
   pillow.vertices.resize(4, 3);
   // clang-format off
   pillow.vertices << 0, 0, 0,  1, 0, 0,  1, 1, 0,  0, 1, 0;
@@ -148,7 +148,7 @@ TEST_CASE("degenerate input is refused", "[rigid][surface]") {
   // clang-format off
   pillow.triangles << 0, 1, 2,  0, 2, 3,  0, 3, 1,  1, 3, 2;
   // clang-format on
-  const rigid::SurfaceError e4 = error_of(pillow);
+  const evtol::rigid::SurfaceError e4 = error_of(pillow);
   CAPTURE(e4.what());
   CHECK(e4.kind() == Kind::degenerate);
   CHECK_THAT(e4.what(), Contains("no volume"));

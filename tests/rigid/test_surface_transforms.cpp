@@ -27,11 +27,11 @@ Eigen::Matrix3d shifted(const Eigen::Matrix3d& inertia, double m, const Eigen::V
 TEST_CASE("two appended boxes: the composite inertia of the parts", "[rigid][mass][surface]") {
   const Eigen::Vector3d size_a(2.0, 1.0, 1.0), size_b(0.5, 0.5, 3.0);
   const Eigen::Vector3d centre_a(0.0, 0.0, 0.0), centre_b(1.5, 0.2, -0.4);  // disjoint
-  const rigid::Surface body =
-      rigid::merged({rigid::translated(rigid::box(size_a), centre_a), rigid::translated(rigid::box(size_b), centre_b)});
+  const evtol::rigid::Surface body =
+      evtol::rigid::merged({evtol::rigid::translated(evtol::rigid::box(size_a), centre_a), evtol::rigid::translated(evtol::rigid::box(size_b), centre_b)});
   const double density = 2.0;
   const double ma = density * size_a.prod(), mb = density * size_b.prod();
-  const rigid::MassProperties mp = rigid::mass_properties(body, ma + mb);
+  const evtol::rigid::MassProperties mp = evtol::rigid::mass_properties(body, ma + mb);
 
   const Eigen::Vector3d com = (ma * centre_a + mb * centre_b) / (ma + mb);
   const Eigen::Matrix3d exact = shifted(density * box_inertia_unit_density(size_a), ma, centre_a - com) +
@@ -45,24 +45,24 @@ TEST_CASE("two appended boxes: the composite inertia of the parts", "[rigid][mas
 
 TEST_CASE("scaling a unit cube gives the box", "[rigid][surface]") {
   const Eigen::Vector3d size(1.5, 0.7, 0.4);
-  const rigid::MassProperties a = rigid::mass_properties(rigid::scaled(rigid::box(Eigen::Vector3d::Ones()), size), 1.0);
-  const rigid::MassProperties b = rigid::mass_properties(rigid::box(size), 1.0);
+  const evtol::rigid::MassProperties a = evtol::rigid::mass_properties(evtol::rigid::scaled(evtol::rigid::box(Eigen::Vector3d::Ones()), size), 1.0);
+  const evtol::rigid::MassProperties b = evtol::rigid::mass_properties(evtol::rigid::box(size), 1.0);
   CHECK(rigid_test::relative_max_error(a.inertia, b.inertia) <= 1e-13);
 }
 
 TEST_CASE("a reflection keeps the surface outward", "[rigid][surface]") {
   const Eigen::Matrix3d mirror = Eigen::Vector3d(1.0, -1.0, 1.0).asDiagonal();
-  const rigid::Surface s =
-      rigid::transformed(rigid::box(Eigen::Vector3d(1.0, 2.0, 3.0)), mirror, Eigen::Vector3d::Zero());
-  CHECK(rigid::check_closed_surface(s) == Approx(6.0).epsilon(1e-14));
-  CHECK_THROWS_AS(rigid::transformed(s, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()), std::invalid_argument);
+  const evtol::rigid::Surface s =
+      evtol::rigid::transformed(evtol::rigid::box(Eigen::Vector3d(1.0, 2.0, 3.0)), mirror, Eigen::Vector3d::Zero());
+  CHECK(evtol::rigid::check_closed_surface(s) == Approx(6.0).epsilon(1e-14));
+  CHECK_THROWS_AS(evtol::rigid::transformed(s, Eigen::Matrix3d::Zero(), Eigen::Vector3d::Zero()), std::invalid_argument);
 }
 
 TEST_CASE("rotating by a quaternion equals rotating by its matrix", "[rigid][surface]") {
   const Eigen::Matrix3d r = rigid_test::generic_rotation();
-  const rigid::Surface s = rigid::cylinder(0.3, 1.0, 12);
-  const rigid::Surface a = rigid::rotated(s, r);
-  const rigid::Surface b = rigid::rotated(s, Eigen::Quaterniond(r));
+  const evtol::rigid::Surface s = evtol::rigid::cylinder(0.3, 1.0, 12);
+  const evtol::rigid::Surface a = evtol::rigid::rotated(s, r);
+  const evtol::rigid::Surface b = evtol::rigid::rotated(s, Eigen::Quaterniond(r));
   CHECK((a.vertices - b.vertices).cwiseAbs().maxCoeff() <= 1e-15);
   CHECK(a.triangles == s.triangles);
 }

@@ -13,33 +13,33 @@
 namespace {
 
 // Body tensor Q diag(moments) Q^T: full, with principal axes the columns of Q.
-rigid::Model rotated_model(const Eigen::Vector3d& moments, const Eigen::Matrix3d& q) {
-  return rigid::Model(2.0, q * moments.asDiagonal() * q.transpose());
+evtol::rigid::Model rotated_model(const Eigen::Vector3d& moments, const Eigen::Matrix3d& q) {
+  return evtol::rigid::Model(2.0, q * moments.asDiagonal() * q.transpose());
 }
 
-const rigid::Wrench no_wrench = rigid::Wrench::zero();
+const evtol::rigid::Wrench no_wrench = evtol::rigid::Wrench::zero();
 
 }  // namespace
 
 TEST_CASE("torque-free asymmetric body conserves energy and angular momentum", "[rigid][dynamics]") {
   const Eigen::Matrix3d q = rigid_test::generic_rotation();
-  const rigid::Model model = rotated_model(Eigen::Vector3d(1.0, 2.0, 3.0), q);
-  rigid::State s;
+  const evtol::rigid::Model model = rotated_model(Eigen::Vector3d(1.0, 2.0, 3.0), q);
+  evtol::rigid::State s;
   s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, -1.0, 0.4).normalized()));
   s.angular_velocity = Eigen::Vector3d(0.9, -0.5, 1.3);
   s.velocity = Eigen::Vector3d(1.0, 0.5, -0.2);
 
-  const double energy0 = rigid::kinetic_energy(model, s);
-  const Eigen::Vector3d momentum0 = rigid::angular_momentum_world(model, s);
+  const double energy0 = evtol::rigid::kinetic_energy(model, s);
+  const Eigen::Vector3d momentum0 = evtol::rigid::angular_momentum_world(model, s);
   // |ω| varies along the motion; ω·Iω = 2E_rot >= I_min |ω|² bounds it, so that this dt keeps
   // |ω| dt <= 0.01 throughout (checked below).
-  const double omega_bound = std::sqrt(2.0 * rigid::rotational_kinetic_energy(model, s) / 1.0);
+  const double omega_bound = std::sqrt(2.0 * evtol::rigid::rotational_kinetic_energy(model, s) / 1.0);
   const double dt = 0.01 / omega_bound;
   double energy_error = 0.0, magnitude_error = 0.0, vector_error = 0.0, omega_max = 0.0;
   for (int i = 0; i < 10000; ++i) {
-    s = rigid::step(model, s, dt, no_wrench);
-    const Eigen::Vector3d momentum = rigid::angular_momentum_world(model, s);
-    energy_error = std::max(energy_error, std::abs(rigid::kinetic_energy(model, s) / energy0 - 1.0));
+    s = evtol::rigid::step(model, s, dt, no_wrench);
+    const Eigen::Vector3d momentum = evtol::rigid::angular_momentum_world(model, s);
+    energy_error = std::max(energy_error, std::abs(evtol::rigid::kinetic_energy(model, s) / energy0 - 1.0));
     magnitude_error = std::max(magnitude_error, std::abs(momentum.norm() / momentum0.norm() - 1.0));
     vector_error = std::max(vector_error, (momentum - momentum0).norm() / momentum0.norm());
     omega_max = std::max(omega_max, s.angular_velocity.norm());
@@ -56,17 +56,17 @@ TEST_CASE("torque-free symmetric top precesses at the analytic rates", "[rigid][
   // I1 = I2 = 1, I3 = 1.6 about the symmetry axis n = Q e3 (tensor full in body axes).
   constexpr double i1 = 1.0, i3 = 1.6;
   const Eigen::Matrix3d q = rigid_test::generic_rotation();
-  const rigid::Model model = rotated_model(Eigen::Vector3d(i1, i1, i3), q);
+  const evtol::rigid::Model model = rotated_model(Eigen::Vector3d(i1, i1, i3), q);
   const Eigen::Vector3d e1 = q.col(0), e2 = q.col(1), n = q.col(2);
   constexpr double omega3 = 2.0, omega_perp = 0.6;
-  rigid::State s;
+  evtol::rigid::State s;
   s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1.0, 1.0, 0.0).normalized()));
   s.angular_velocity = omega3 * n + omega_perp * e1;
 
   // Body frame: ω⊥ turns about n at Ω = (I3 − I1)/I1 ω3. World frame: n turns about the fixed
   // L at |L| / I1.
   const double body_rate = (i3 - i1) / i1 * omega3;
-  const Eigen::Vector3d momentum = rigid::angular_momentum_world(model, s);
+  const Eigen::Vector3d momentum = evtol::rigid::angular_momentum_world(model, s);
   const double world_rate = momentum.norm() / i1;
   const Eigen::Vector3d l_hat = momentum.normalized();
   const Eigen::Vector3d u = (Eigen::Vector3d::UnitX() - l_hat.x() * l_hat).normalized();
@@ -79,7 +79,7 @@ TEST_CASE("torque-free symmetric top precesses at the analytic rates", "[rigid][
   const Eigen::Vector3d axis0 = s.orientation * n;
   Eigen::Vector2d world_prev(axis0.dot(u), axis0.dot(w));
   for (int i = 0; i < steps; ++i) {
-    s = rigid::step(model, s, dt, no_wrench);
+    s = evtol::rigid::step(model, s, dt, no_wrench);
     // Unwrapped phases: add the small angle turned in each step.
     const Eigen::Vector2d b(s.angular_velocity.dot(e1), s.angular_velocity.dot(e2));
     body_phase += std::atan2(body_prev.x() * b.y() - body_prev.y() * b.x(), body_prev.dot(b));
@@ -104,20 +104,20 @@ TEST_CASE("torque-free symmetric top precesses at the analytic rates", "[rigid][
 
 TEST_CASE("intermediate-axis theorem: only the middle axis is unstable", "[rigid][dynamics]") {
   const Eigen::Matrix3d q = rigid_test::generic_rotation();
-  const rigid::Model model = rotated_model(Eigen::Vector3d(1.0, 2.0, 3.0), q);
+  const evtol::rigid::Model model = rotated_model(Eigen::Vector3d(1.0, 2.0, 3.0), q);
   constexpr double eps = 1e-3;
   // Spin about principal axis k (component 1 rad/s) with a small perturbation on the others;
   // return the smallest value the component along k reaches over 60 s (several flip periods
   // for the middle axis: growth rate sqrt((I2−I1)(I3−I2)/(I1 I3)) ω ≈ 0.58 1/s).
   auto min_spin_component = [&](int k) {
-    rigid::State s;
+    evtol::rigid::State s;
     Eigen::Vector3d principal_omega = Eigen::Vector3d::Constant(eps);
     principal_omega[k] = 1.0;
     s.angular_velocity = q * principal_omega;
     const double dt = 0.005;
     double lowest = 1.0;
     for (int i = 0; i < 12000; ++i) {
-      s = rigid::step(model, s, dt, no_wrench);
+      s = evtol::rigid::step(model, s, dt, no_wrench);
       lowest = std::min(lowest, s.angular_velocity.dot(q.col(k)));
     }
     return lowest;

@@ -14,7 +14,7 @@ const Eigen::Matrix3d tensor = rigid_test::generic_rotation() * Eigen::Vector3d(
                                rigid_test::generic_rotation().transpose();
 
 // x0 + v0 t + a t²/2 and v0 + a t, against the stepped state (round-off only).
-void check_parabola(const rigid::State& start, const rigid::State& end, const Eigen::Vector3d& a, double t) {
+void check_parabola(const evtol::rigid::State& start, const evtol::rigid::State& end, const Eigen::Vector3d& a, double t) {
   const Eigen::Vector3d x = start.position + start.velocity * t + 0.5 * a * t * t;
   const Eigen::Vector3d v = start.velocity + a * t;
   const double x_error = (end.position - x).norm() / x.norm();
@@ -27,29 +27,29 @@ void check_parabola(const rigid::State& start, const rigid::State& end, const Ei
 }  // namespace
 
 TEST_CASE("constant world force on a tumbling body: exact parabola", "[rigid][dynamics]") {
-  const rigid::Model model(3.0, tensor);
-  rigid::State s;
+  const evtol::rigid::Model model(3.0, tensor);
+  evtol::rigid::State s;
   s.position = Eigen::Vector3d(1.0, 2.0, -0.5);
   s.velocity = Eigen::Vector3d(4.0, 3.0, 1.0);
   s.angular_velocity = Eigen::Vector3d(1.0, -2.0, 0.5);  // rotation does not affect translation
   const Eigen::Vector3d force(0.6, -9.0, 1.5);
-  const rigid::State start = s;
+  const evtol::rigid::State start = s;
   const double dt = 0.013;
   const int steps = 300;
-  for (int i = 0; i < steps; ++i) s = rigid::step(model, s, dt, rigid::Wrench::in_world(force));
+  for (int i = 0; i < steps; ++i) s = evtol::rigid::step(model, s, dt, evtol::rigid::Wrench::in_world(force));
   check_parabola(start, s, force / model.mass(), steps * dt);
 }
 
 TEST_CASE("constant body force on a non-rotating body: exact parabola", "[rigid][dynamics]") {
-  const rigid::Model model(2.5, tensor);
-  rigid::State s;
+  const evtol::rigid::Model model(2.5, tensor);
+  evtol::rigid::State s;
   s.orientation = Eigen::Quaterniond(rigid_test::generic_rotation());
   s.velocity = Eigen::Vector3d(-1.0, 0.5, 2.0);
   const Eigen::Vector3d body_force(2.0, 1.0, -3.0);
-  const rigid::State start = s;
+  const evtol::rigid::State start = s;
   const double dt = 0.02;
   const int steps = 250;
-  for (int i = 0; i < steps; ++i) s = rigid::step(model, s, dt, rigid::Wrench::in_body(body_force));
+  for (int i = 0; i < steps; ++i) s = evtol::rigid::step(model, s, dt, evtol::rigid::Wrench::in_body(body_force));
   check_parabola(start, s, (start.orientation * body_force) / model.mass(), steps * dt);
   // No torque and no spin: the orientation is left as it was, to round-off.
   CHECK(s.orientation.angularDistance(start.orientation) <= 1e-14);
@@ -60,29 +60,29 @@ TEST_CASE("body force along the spin axis of a spinning body: exact parabola", "
   // ω parallel to a principal axis stays constant; a body force along that axis is then a
   // constant world force although the body turns.
   const Eigen::Matrix3d q = rigid_test::generic_rotation();
-  const rigid::Model model(1.5, q * Eigen::Vector3d(1.0, 2.0, 2.5).asDiagonal() * q.transpose());
-  rigid::State s;
+  const evtol::rigid::Model model(1.5, q * Eigen::Vector3d(1.0, 2.0, 2.5).asDiagonal() * q.transpose());
+  evtol::rigid::State s;
   s.angular_velocity = 3.0 * q.col(1);
   s.velocity = Eigen::Vector3d(0.0, 1.0, 0.0);
   s.position = Eigen::Vector3d(0.5, 0.5, 0.5);
   const Eigen::Vector3d body_force = 4.0 * q.col(1);
-  const rigid::State start = s;
+  const evtol::rigid::State start = s;
   const double dt = 0.003;
   const int steps = 400;
-  for (int i = 0; i < steps; ++i) s = rigid::step(model, s, dt, rigid::Wrench::in_body(body_force));
+  for (int i = 0; i < steps; ++i) s = evtol::rigid::step(model, s, dt, evtol::rigid::Wrench::in_body(body_force));
   check_parabola(start, s, body_force / model.mass(), steps * dt);
 }
 
 TEST_CASE("free fall and projectile under gravity", "[rigid][dynamics]") {
-  const rigid::Model model(400.0, tensor * 100.0);
-  rigid::State s;
+  const evtol::rigid::Model model(400.0, tensor * 100.0);
+  evtol::rigid::State s;
   s.position = Eigen::Vector3d(0.0, 30.0, 0.0);
   s.velocity = Eigen::Vector3d(5.0, 12.0, -2.0);
-  const rigid::Wrench weight = rigid::gravity(model.mass());
-  CHECK(weight.force == Eigen::Vector3d(0.0, -400.0 * rigid::standard_gravity, 0.0));
-  const rigid::State start = s;
+  const evtol::rigid::Wrench weight = evtol::rigid::gravity(model.mass());
+  CHECK(weight.force == Eigen::Vector3d(0.0, -400.0 * evtol::rigid::standard_gravity, 0.0));
+  const evtol::rigid::State start = s;
   const double dt = 0.01;
   const int steps = 300;
-  for (int i = 0; i < steps; ++i) s = rigid::step(model, s, dt, weight);
-  check_parabola(start, s, Eigen::Vector3d(0.0, -rigid::standard_gravity, 0.0), steps * dt);
+  for (int i = 0; i < steps; ++i) s = evtol::rigid::step(model, s, dt, weight);
+  check_parabola(start, s, Eigen::Vector3d(0.0, -evtol::rigid::standard_gravity, 0.0), steps * dt);
 }

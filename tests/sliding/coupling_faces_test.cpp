@@ -15,25 +15,25 @@ namespace {
 constexpr int nx = 4;
 
 // The box with the nodes of the plane x = 1/2 doubled for the cells beyond it.
-mgfv::Mesh cut_box(const mgfv::Mesh& box) {
-  mgfv::Mesh cut;
-  for (mgfv::Index n = 0; n < box.num_nodes(); ++n) cut.add_node(box.nodes()[n]);
-  std::map<mgfv::Index, mgfv::Index> twin;
-  for (mgfv::Index n = 0; n < box.num_nodes(); ++n) {
+evtol::mgfv::Mesh cut_box(const evtol::mgfv::Mesh& box) {
+  evtol::mgfv::Mesh cut;
+  for (evtol::mgfv::Index n = 0; n < box.num_nodes(); ++n) cut.add_node(box.nodes()[n]);
+  std::map<evtol::mgfv::Index, evtol::mgfv::Index> twin;
+  for (evtol::mgfv::Index n = 0; n < box.num_nodes(); ++n) {
     if (std::abs(box.nodes()[n].x() - 0.5) < 1e-12) twin[n] = cut.add_node(box.nodes()[n]);
   }
-  for (mgfv::Index c = 0; c < box.num_cells(); ++c) {
-    std::vector<mgfv::Index> nodes(box.cell_nodes(c).begin(), box.cell_nodes(c).end());
+  for (evtol::mgfv::Index c = 0; c < box.num_cells(); ++c) {
+    std::vector<evtol::mgfv::Index> nodes(box.cell_nodes(c).begin(), box.cell_nodes(c).end());
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (const mgfv::Index n : nodes) centre += box.nodes()[n] / static_cast<double>(nodes.size());
+    for (const evtol::mgfv::Index n : nodes) centre += box.nodes()[n] / static_cast<double>(nodes.size());
     if (centre.x() > 0.5) {
-      for (mgfv::Index& n : nodes) {
+      for (evtol::mgfv::Index& n : nodes) {
         if (twin.contains(n)) n = twin[n];
       }
     }
     cut.add_cell(box.cell_type(c), nodes);
   }
-  mgfv::tag_boundary_faces(cut, [](const Eigen::Vector3d& p, const Eigen::Vector3d& s) -> std::string {
+  evtol::mgfv::tag_boundary_faces(cut, [](const Eigen::Vector3d& p, const Eigen::Vector3d& s) -> std::string {
     const Eigen::Vector3d n = s.normalized();
     if (std::abs(p.x() - 0.5) < 1e-9) return n.x() > 0.0 ? "cut_left" : "cut_right";
     if (n.x() < -0.9) return "xmin";
@@ -49,11 +49,11 @@ mgfv::Mesh cut_box(const mgfv::Mesh& box) {
 // faces that the cut renumbers (and so triangulates along the other diagonal) keep their
 // area vectors and swept volumes. (The two sides of a real interface do not match like this:
 // libsliding's closure takes care of that.)
-Eigen::Matrix3Xd moved(const mgfv::Mesh& m, double t) {
+Eigen::Matrix3Xd moved(const evtol::mgfv::Mesh& m, double t) {
   Eigen::Matrix3d a;
   a << 1.0, 0.1, 0.0, -0.1, 1.05, 0.02, 0.0, 0.03, 0.97;
   const Eigen::Matrix3d affine = Eigen::Matrix3d::Identity() + t * (a - Eigen::Matrix3d::Identity());
-  Eigen::Matrix3Xd x = mgfv::node_positions(m.nodes());
+  Eigen::Matrix3Xd x = evtol::mgfv::node_positions(m.nodes());
   for (Eigen::Index n = 0; n < x.cols(); ++n) {
     const Eigen::Vector3d p = x.col(n);
     x.col(n) = affine * p + t * Eigen::Vector3d(0.02, -0.01, 0.03);
@@ -61,8 +61,8 @@ Eigen::Matrix3Xd moved(const mgfv::Mesh& m, double t) {
   return x;
 }
 
-mgfv::States smooth_state(const mgfv::IdealGas& gas, const mgfv::StepGeometry& g) {
-  mgfv::States q(5, g.cell_centre.cols());
+evtol::mgfv::States smooth_state(const evtol::mgfv::IdealGas& gas, const evtol::mgfv::StepGeometry& g) {
+  evtol::mgfv::States q(5, g.cell_centre.cols());
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d x = g.cell_centre.col(c);
     q.col(c) = gas.conserved({1.0 + 0.2 * std::sin(4.0 * x.x() + x.y()),
@@ -72,10 +72,10 @@ mgfv::States smooth_state(const mgfv::IdealGas& gas, const mgfv::StepGeometry& g
   return q;
 }
 
-std::vector<mgfv::BoundaryCondition> walls(const mgfv::Mesh& m) {
-  std::vector<mgfv::BoundaryCondition> bc(m.tag_names().size());
+std::vector<evtol::mgfv::BoundaryCondition> walls(const evtol::mgfv::Mesh& m) {
+  std::vector<evtol::mgfv::BoundaryCondition> bc(m.tag_names().size());
   for (std::size_t t = 0; t < bc.size(); ++t) {
-    if (m.tag_names()[t].starts_with("cut")) bc[t].kind = mgfv::BoundaryKind::interface;
+    if (m.tag_names()[t].starts_with("cut")) bc[t].kind = evtol::mgfv::BoundaryKind::interface;
   }
   return bc;
 }
@@ -83,32 +83,32 @@ std::vector<mgfv::BoundaryCondition> walls(const mgfv::Mesh& m) {
 }  // namespace
 
 TEST_CASE("coupling faces that copy a cut give the residual of the uncut grid", "[sliding][coupling]") {
-  const mgfv::Mesh box = mgfv::box_hexahedra(nx, 3, 2);
-  const mgfv::Mesh cut = cut_box(box);
-  auto gradient = GENERATE(mgfv::Gradient::green_gauss, mgfv::Gradient::least_squares);
+  const evtol::mgfv::Mesh box = evtol::mgfv::box_hexahedra(nx, 3, 2);
+  const evtol::mgfv::Mesh cut = cut_box(box);
+  auto gradient = GENERATE(evtol::mgfv::Gradient::green_gauss, evtol::mgfv::Gradient::least_squares);
   auto order2 = GENERATE(false, true);
-  mgfv::OperatorSettings settings;
+  evtol::mgfv::OperatorSettings settings;
   settings.gradient = gradient;
   settings.second_order = order2;
   INFO("second order " << order2);
-  mgfv::EulerOperator whole(mgfv::solver_topology(box), walls(box), settings);
-  mgfv::EulerOperator split(mgfv::solver_topology(cut), walls(cut), settings);
+  evtol::mgfv::EulerOperator whole(evtol::mgfv::solver_topology(box), walls(box), settings);
+  evtol::mgfv::EulerOperator split(evtol::mgfv::solver_topology(cut), walls(cut), settings);
   const double dt = 0.1;
-  whole.begin_step(moved(box, 0.0), moved(box, 1.0), dt, mgfv::States::Zero(5, box.num_cells()));
-  const mgfv::States q = smooth_state(settings.gas, whole.geometry());
+  whole.begin_step(moved(box, 0.0), moved(box, 1.0), dt, evtol::mgfv::States::Zero(5, box.num_cells()));
+  const evtol::mgfv::States q = smooth_state(settings.gas, whole.geometry());
   whole.begin_step(moved(box, 0.0), moved(box, 1.0), dt, 0.9 * q);
   split.begin_step(moved(cut, 0.0), moved(cut, 1.0), dt, 0.9 * q);
 
-  mgfv::States r_whole, r_split;
+  evtol::mgfv::States r_whole, r_split;
   CHECK_THROWS_WITH(split.residual(q, r_split), Catch::Contains("no coupling faces"));
 
   // Pair each left cut face with the right one at the same place.
   const auto& g = split.geometry();
-  const mgfv::Index left = cut.find_tag("cut_left"), right = cut.find_tag("cut_right");
-  mgfv::CouplingFaces cf;
+  const evtol::mgfv::Index left = cut.find_tag("cut_left"), right = cut.find_tag("cut_right");
+  evtol::mgfv::CouplingFaces cf;
   std::vector<Eigen::Vector3d> centres;
-  for (mgfv::Index f = cut.tag_faces_begin(left); f < cut.tag_faces_end(left); ++f) {
-    for (mgfv::Index h = cut.tag_faces_begin(right); h < cut.tag_faces_end(right); ++h) {
+  for (evtol::mgfv::Index f = cut.tag_faces_begin(left); f < cut.tag_faces_end(left); ++f) {
+    for (evtol::mgfv::Index h = cut.tag_faces_begin(right); h < cut.tag_faces_end(right); ++h) {
       if ((g.face_centre.col(f) - g.face_centre.col(h)).norm() > 1e-12) continue;
       cf.cell_a.push_back(cut.owner(f));
       cf.cell_b.push_back(cut.owner(h));
@@ -119,7 +119,7 @@ TEST_CASE("coupling faces that copy a cut give the residual of the uncut grid", 
   REQUIRE(cf.size() == 3 * 2);
   cf.mean_area.resize(3, cf.size());
   cf.centre.resize(3, cf.size());
-  for (mgfv::Index k = 0, f = cut.tag_faces_begin(left); f < cut.tag_faces_end(left); ++f, ++k) {
+  for (evtol::mgfv::Index k = 0, f = cut.tag_faces_begin(left); f < cut.tag_faces_end(left); ++f, ++k) {
     cf.mean_area.col(k) = g.mean_area.col(f);
     cf.centre.col(k) = centres[static_cast<std::size_t>(k)];
   }
@@ -136,10 +136,10 @@ TEST_CASE("coupling faces that copy a cut give the residual of the uncut grid", 
 }
 
 TEST_CASE("coupling faces that name a cell out of range are refused", "[sliding][coupling]") {
-  const mgfv::Mesh box = mgfv::box_hexahedra(2, 2, 2);
-  mgfv::EulerOperator op(mgfv::solver_topology(box), walls(box), {});
-  op.begin_step(moved(box, 0.0), moved(box, 0.0), 0.1, mgfv::States::Ones(5, 8));
-  mgfv::CouplingFaces cf;
+  const evtol::mgfv::Mesh box = evtol::mgfv::box_hexahedra(2, 2, 2);
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(box), walls(box), {});
+  op.begin_step(moved(box, 0.0), moved(box, 0.0), 0.1, evtol::mgfv::States::Ones(5, 8));
+  evtol::mgfv::CouplingFaces cf;
   cf.cell_a = {0};
   cf.cell_b = {8};
   cf.swept = {0.0};

@@ -14,8 +14,8 @@ namespace {
 // A random bipartite graph where every face has at least one sub-face, targets that are
 // consistent (both sides sum to the same total) and initial normals near them.
 struct Problem {
-  sliding::ClosureGraph graph;
-  sliding::Normals4 target_a, target_b, normals;
+  evtol::sliding::ClosureGraph graph;
+  evtol::sliding::Normals4 target_a, target_b, normals;
 };
 
 Problem random_problem(std::uint32_t seed, int na, int nb, int extra) {
@@ -42,9 +42,9 @@ Problem random_problem(std::uint32_t seed, int na, int nb, int extra) {
   }
   const auto m = static_cast<Eigen::Index>(g.face_a.size());
   for (Eigen::Index s = 0; s < m; ++s) g.weight.push_back(u(gen));
-  p.normals = sliding::Normals4::Random(4, m);
-  p.target_a = sliding::Normals4::Random(4, na);
-  p.target_b = sliding::Normals4::Random(4, nb);
+  p.normals = evtol::sliding::Normals4::Random(4, m);
+  p.target_a = evtol::sliding::Normals4::Random(4, na);
+  p.target_b = evtol::sliding::Normals4::Random(4, nb);
   // Consistency: the totals agree.
   const Eigen::Vector4d gap = p.target_a.rowwise().sum() - p.target_b.rowwise().sum();
   p.target_b.col(0) += gap;
@@ -55,10 +55,10 @@ Problem random_problem(std::uint32_t seed, int na, int nb, int extra) {
 
 TEST_CASE("after the closure every face of both sides sums exactly to its target", "[sliding][closure]") {
   Problem p = random_problem(7, 30, 45, 80);
-  CHECK(sliding::closure_error(p.graph, p.target_a, p.normals, true).area > 0.1);
-  sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
-  const auto ea = sliding::closure_error(p.graph, p.target_a, p.normals, true);
-  const auto eb = sliding::closure_error(p.graph, p.target_b, p.normals, false);
+  CHECK(evtol::sliding::closure_error(p.graph, p.target_a, p.normals, true).area > 0.1);
+  evtol::sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
+  const auto ea = evtol::sliding::closure_error(p.graph, p.target_a, p.normals, true);
+  const auto eb = evtol::sliding::closure_error(p.graph, p.target_b, p.normals, false);
   CHECK(ea.area < 1e-12);
   CHECK(ea.swept < 1e-12);
   CHECK(eb.area < 1e-12);
@@ -78,7 +78,7 @@ TEST_CASE("the closure is the smallest weighted change (the KKT solution)", "[sl
     c(na + g.face_b[s], s) = 1.0;
   }
   const Eigen::VectorXd w = Eigen::Map<const Eigen::VectorXd>(g.weight.data(), m);
-  sliding::Normals4 expected(4, m);
+  evtol::sliding::Normals4 expected(4, m);
   for (int r = 0; r < 4; ++r) {
     Eigen::VectorXd t(na + nb);
     t << p.target_a.row(r).transpose(), p.target_b.row(r).transpose();
@@ -87,14 +87,14 @@ TEST_CASE("the closure is the smallest weighted change (the KKT solution)", "[sl
     const Eigen::VectorXd y = k.completeOrthogonalDecomposition().solve(t - c * n0);
     expected.row(r) = (n0 + w.asDiagonal() * c.transpose() * y).transpose();
   }
-  sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
+  evtol::sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
   CHECK((p.normals - expected).norm() < 1e-12 * expected.norm());
 }
 
 TEST_CASE("bad closure input is refused", "[sliding][closure]") {
   Problem p = random_problem(3, 4, 4, 2);
   p.graph.weight[2] = 0.0;
-  CHECK_THROWS_WITH(sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals),
+  CHECK_THROWS_WITH(evtol::sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals),
                     Catch::Contains("sub-face 2"));
 }
 
@@ -110,9 +110,9 @@ TEST_CASE("one-sided sub-faces take up what the two sides' totals differ by", "[
   p.graph.weight.push_back(0.1);
   p.normals.conservativeResize(4, p.normals.cols() + 2);
   p.normals.rightCols(2).setZero();
-  sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
-  CHECK(sliding::closure_error(p.graph, p.target_a, p.normals, true).area < 1e-12);
-  CHECK(sliding::closure_error(p.graph, p.target_b, p.normals, false).area < 1e-12);
-  CHECK(sliding::closure_error(p.graph, p.target_a, p.normals, true).swept < 1e-12);
-  CHECK(sliding::closure_error(p.graph, p.target_b, p.normals, false).swept < 1e-12);
+  evtol::sliding::close_sub_faces(p.graph, p.target_a, p.target_b, p.normals);
+  CHECK(evtol::sliding::closure_error(p.graph, p.target_a, p.normals, true).area < 1e-12);
+  CHECK(evtol::sliding::closure_error(p.graph, p.target_b, p.normals, false).area < 1e-12);
+  CHECK(evtol::sliding::closure_error(p.graph, p.target_a, p.normals, true).swept < 1e-12);
+  CHECK(evtol::sliding::closure_error(p.graph, p.target_b, p.normals, false).swept < 1e-12);
 }

@@ -25,33 +25,33 @@ inline std::array<std::string, 6> six(const std::string& tag) { return {tag, tag
 
 /// Box [-1, 1]^3 with tags "wall", sphere of radius 0.6, cylinder of radius 0.3, all centred
 /// at the origin. `n` scales the resolution.
-inline sliding::DomainTree three_levels(int n = 1) {
-  using mgfv::Index;
+inline evtol::sliding::DomainTree three_levels(int n = 1) {
+  using evtol::mgfv::Index;
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
-  const mgfv::StarShape box = mgfv::star_box(o, Eigen::Vector3d::Ones());
-  const mgfv::StarShape sphere = mgfv::star_sphere(o, sphere_radius);
-  const mgfv::StarShape cylinder = mgfv::star_cylinder(o, cylinder_axis, cylinder_radius, cylinder_half_height);
-  sliding::DomainTree tree;
-  tree.add_root("box", mgfv::star_shell(sphere, box, {{Index(6 * n), Index(6 * n), Index(6 * n)}, Index(3 * n), 1.0},
+  const evtol::mgfv::StarShape box = evtol::mgfv::star_box(o, Eigen::Vector3d::Ones());
+  const evtol::mgfv::StarShape sphere = evtol::mgfv::star_sphere(o, sphere_radius);
+  const evtol::mgfv::StarShape cylinder = evtol::mgfv::star_cylinder(o, cylinder_axis, cylinder_radius, cylinder_half_height);
+  evtol::sliding::DomainTree tree;
+  tree.add_root("box", evtol::mgfv::star_shell(sphere, box, {{Index(6 * n), Index(6 * n), Index(6 * n)}, Index(3 * n), 1.0},
                                         "interface_sphere", six("wall")));
   tree.add_child("sphere",
-                 mgfv::star_shell(cylinder, sphere, {{Index(5 * n), Index(5 * n), Index(4 * n)}, Index(3 * n), 1.0},
+                 evtol::mgfv::star_shell(cylinder, sphere, {{Index(5 * n), Index(5 * n), Index(4 * n)}, Index(3 * n), 1.0},
                                   "interface_cylinder", six("interface_parent")),
-                 0, sliding::DomainShape::sphere, o, sphere_axis, "interface_parent", "interface_sphere");
+                 0, evtol::sliding::DomainShape::sphere, o, sphere_axis, "interface_parent", "interface_sphere");
   tree.add_child("cylinder",
-                 mgfv::star_ball(cylinder, {{Index(4 * n), Index(4 * n), Index(3 * n)}, Index(2 * n), 1.0},
+                 evtol::mgfv::star_ball(cylinder, {{Index(4 * n), Index(4 * n), Index(3 * n)}, Index(2 * n), 1.0},
                                  "interface_parent"),
-                 1, sliding::DomainShape::cylinder, o, cylinder_axis, "interface_parent", "interface_cylinder");
+                 1, evtol::sliding::DomainShape::cylinder, o, cylinder_axis, "interface_parent", "interface_cylinder");
   return tree;
 }
 
 /// The motions at time t: the root translating at `grid_velocity`, the sphere turning at
 /// `sphere_rate`, the cylinder at `cylinder_rate` (rad per unit time).
-inline sliding::RelativeMotions motions(double t, const Eigen::Vector3d& grid_velocity, double sphere_rate,
+inline evtol::sliding::RelativeMotions motions(double t, const Eigen::Vector3d& grid_velocity, double sphere_rate,
                                         double cylinder_rate) {
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
-  return {sliding::translation(t * grid_velocity), sliding::rotation_about(o, sphere_axis, sphere_rate * t),
-          sliding::rotation_about(o, cylinder_axis, cylinder_rate * t)};
+  return {evtol::sliding::translation(t * grid_velocity), evtol::sliding::rotation_about(o, sphere_axis, sphere_rate * t),
+          evtol::sliding::rotation_about(o, cylinder_axis, cylinder_rate * t)};
 }
 
 }  // namespace nested

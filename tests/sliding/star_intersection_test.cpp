@@ -9,9 +9,9 @@
 
 namespace {
 
-sliding::StarTriangles triangles_of(const rigid::Surface& s, const Eigen::Matrix3d& rotation,
+evtol::sliding::StarTriangles triangles_of(const evtol::rigid::Surface& s, const Eigen::Matrix3d& rotation,
                                     const Eigen::Vector3d& centre) {
-  sliding::StarTriangles t;
+  evtol::sliding::StarTriangles t;
   const auto n = s.triangles.rows();
   t.a.resize(3, n);
   t.b.resize(3, n);
@@ -24,13 +24,13 @@ sliding::StarTriangles triangles_of(const rigid::Surface& s, const Eigen::Matrix
   return t;
 }
 
-Eigen::Vector3d area_vector(const sliding::StarTriangles& t, Eigen::Index k) {
+Eigen::Vector3d area_vector(const evtol::sliding::StarTriangles& t, Eigen::Index k) {
   return 0.5 * (t.b.col(k) - t.a.col(k)).cross(t.c.col(k) - t.a.col(k));
 }
 
 // Every triangle's overlaps add up to its area vector; returns the worst relative mismatch.
-double worst_tiling(const sliding::StarTriangles& a, const sliding::StarTriangles& b,
-                    const std::vector<sliding::TriangleOverlap>& overlaps) {
+double worst_tiling(const evtol::sliding::StarTriangles& a, const evtol::sliding::StarTriangles& b,
+                    const std::vector<evtol::sliding::TriangleOverlap>& overlaps) {
   Eigen::Matrix3Xd sum_a = Eigen::Matrix3Xd::Zero(3, a.size()), sum_b = Eigen::Matrix3Xd::Zero(3, b.size());
   for (const auto& o : overlaps) {
     sum_a.col(o.tri_a) += o.area_on_a;
@@ -51,9 +51,9 @@ double worst_tiling(const sliding::StarTriangles& a, const sliding::StarTriangle
 TEST_CASE("two icospheres of different resolution and orientation tile each other exactly", "[sliding][intersection]") {
   const Eigen::Vector3d centre(0.3, -1.0, 2.0);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
-  const auto a = triangles_of(rigid::icosphere(1.0, 3), Eigen::Matrix3d::Identity(), centre);
-  const auto b = triangles_of(rigid::icosphere(1.0, 2), turn, centre);
-  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre).overlaps;
+  const auto a = triangles_of(evtol::rigid::icosphere(1.0, 3), Eigen::Matrix3d::Identity(), centre);
+  const auto b = triangles_of(evtol::rigid::icosphere(1.0, 2), turn, centre);
+  const auto overlaps = evtol::sliding::intersect_star_surfaces(a, b, centre).overlaps;
   CHECK(worst_tiling(a, b, overlaps) < 1e-12);
   // Each overlap lies on both triangles' planes with the same orientation.
   for (const auto& o : overlaps) CHECK(o.area_on_a.dot(o.area_on_b) > 0.0);
@@ -63,20 +63,20 @@ TEST_CASE("a turned cylinder against a finer one: caps and sides tile each other
   const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   // Turned about its own axis by a fraction of a segment: every face overlaps two or more.
   const Eigen::Matrix3d spin = Eigen::AngleAxisd(0.123, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const auto a = triangles_of(rigid::cylinder(0.8, 0.3, 24), spin, centre);
-  const auto b = triangles_of(rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
-  const auto overlaps = sliding::intersect_star_surfaces(a, b, centre).overlaps;
+  const auto a = triangles_of(evtol::rigid::cylinder(0.8, 0.3, 24), spin, centre);
+  const auto b = triangles_of(evtol::rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
+  const auto overlaps = evtol::sliding::intersect_star_surfaces(a, b, centre).overlaps;
   CHECK(worst_tiling(a, b, overlaps) < 1e-12);
 }
 
 TEST_CASE("the overlaps one at a time are those of the list, in its order, to the last bit", "[sliding][intersection]") {
   const Eigen::Vector3d centre(0.3, -1.0, 2.0);
   const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.0, 1.0, 0.2).normalized()).toRotationMatrix();
-  const auto a = triangles_of(rigid::cylinder(0.8, 0.3, 24), turn, centre);
-  const auto b = triangles_of(rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
-  const auto listed = sliding::intersect_star_surfaces(a, b, centre).overlaps;
-  std::vector<sliding::TriangleOverlap> visited;
-  sliding::for_each_overlap(a, b, centre, [&](const sliding::TriangleOverlap& o) { visited.push_back(o); });
+  const auto a = triangles_of(evtol::rigid::cylinder(0.8, 0.3, 24), turn, centre);
+  const auto b = triangles_of(evtol::rigid::cylinder(0.8, 0.3, 40), Eigen::Matrix3d::Identity(), centre);
+  const auto listed = evtol::sliding::intersect_star_surfaces(a, b, centre).overlaps;
+  std::vector<evtol::sliding::TriangleOverlap> visited;
+  evtol::sliding::for_each_overlap(a, b, centre, [&](const evtol::sliding::TriangleOverlap& o) { visited.push_back(o); });
   REQUIRE(visited.size() == listed.size());
   REQUIRE(!listed.empty());
   for (std::size_t k = 0; k < listed.size(); ++k) {
@@ -90,9 +90,9 @@ TEST_CASE("the overlaps one at a time are those of the list, in its order, to th
 }
 
 TEST_CASE("a surface that faces the centre is refused, naming the triangle", "[sliding][intersection]") {
-  const auto a = triangles_of(rigid::icosphere(1.0, 1), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  const auto a = triangles_of(evtol::rigid::icosphere(1.0, 1), Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
   auto b = a;
   b.b.swap(b.c);  // every triangle inward
-  CHECK_THROWS_WITH(sliding::intersect_star_surfaces(a, b, Eigen::Vector3d::Zero()),
+  CHECK_THROWS_WITH(evtol::sliding::intersect_star_surfaces(a, b, Eigen::Vector3d::Zero()),
                     Catch::Contains("triangle 0 of side b") && Catch::Contains("star-shaped"));
 }

@@ -18,14 +18,14 @@ namespace {
 
 constexpr double degree = std::numbers::pi / 180.0;
 
-sliding::TreeConditions conditions(mgfv::BoundaryKind wall_kind, const mgfv::Primitive& far) {
-  sliding::TreeConditions c(3);
-  c[0]["wall"] = mgfv::BoundaryCondition{wall_kind, far};
+evtol::sliding::TreeConditions conditions(evtol::mgfv::BoundaryKind wall_kind, const evtol::mgfv::Primitive& far) {
+  evtol::sliding::TreeConditions c(3);
+  c[0]["wall"] = evtol::mgfv::BoundaryCondition{wall_kind, far};
   return c;
 }
 
-mgfv::States uniform(const mgfv::IdealGas& gas, const mgfv::Primitive& w, Eigen::Index cells) {
-  mgfv::States q(5, cells);
+evtol::mgfv::States uniform(const evtol::mgfv::IdealGas& gas, const evtol::mgfv::Primitive& w, Eigen::Index cells) {
+  evtol::mgfv::States q(5, cells);
   q.colwise() = gas.conserved(w);
   return q;
 }
@@ -34,12 +34,12 @@ mgfv::States uniform(const mgfv::IdealGas& gas, const mgfv::Primitive& w, Eigen:
 
 TEST_CASE("the interfaces couple to the same coupling faces, bit for bit, on one thread and on two",
           "[sliding][validation]") {
-  const mgfv::Primitive still{1.0, Eigen::Vector3d::Zero(), 1.0 / mgfv::IdealGas{}.gamma};
+  const evtol::mgfv::Primitive still{1.0, Eigen::Vector3d::Zero(), 1.0 / evtol::mgfv::IdealGas{}.gamma};
   const auto coupled = [&](int threads) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
-    sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, still), {});
-    const mgfv::States q = uniform(mgfv::IdealGas{}, still, flow.grid().topology.cells);
+    evtol::sliding::TreeFlow flow(nested::three_levels(), conditions(evtol::mgfv::BoundaryKind::far_field, still), {});
+    const evtol::mgfv::States q = uniform(evtol::mgfv::IdealGas{}, still, flow.grid().topology.cells);
     const double dt = 0.05;
     std::vector<double> faces;
     for (int step = 0; step < 3; ++step) {
@@ -64,17 +64,17 @@ TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "
   // Every overlapping pair a sub-face, or the slivers merged into their neighbours (the closure
   // still makes every face's sub-faces add up to its 4-D normal).
   const double sliver_fraction = GENERATE(0.0, 0.03);
-  const mgfv::IdealGas gas{};
+  const evtol::mgfv::IdealGas gas{};
   const Eigen::Vector3d direction = Eigen::Vector3d(1.0, 0.5, -0.7).normalized();
-  const mgfv::Primitive far{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
-  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::far_field, far), {},
-                         sliding::InterfaceSettings{sliver_fraction});
+  const evtol::mgfv::Primitive far{1.0, 0.3 * direction, 1.0 / gas.gamma};  // Mach 0.3
+  evtol::sliding::TreeFlow flow(nested::three_levels(), conditions(evtol::mgfv::BoundaryKind::far_field, far), {},
+                         evtol::sliding::InterfaceSettings{sliver_fraction});
   const double dt = 0.05;
   const Eigen::Vector3d grid_velocity(0.05, 0.02, -0.03);
   const double sphere_rate = 0.4, cylinder_rate = 2.0 * degree / dt;  // the cylinder: 2 degrees per step
-  const mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
-  mgfv::States q = q_inf;
-  mgfv::DualTimeSettings inner;
+  const evtol::mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
+  evtol::mgfv::States q = q_inf;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 3;  // stages run whatever the residual: no shortcut at round-off
   inner.relative_drop = 0.0;
   inner.absolute_floor = 0.0;
@@ -83,7 +83,7 @@ TEST_CASE("a uniform flow stays uniform while every domain of the tree moves", "
   for (int step = 0; step < 200; ++step) {
     flow.begin_step(nested::motions(step * dt, grid_velocity, sphere_rate, cylinder_rate),
                     nested::motions((step + 1) * dt, grid_velocity, sphere_rate, cylinder_rate), dt, q);
-    (void)mgfv::solve_step(flow.op(), q, inner);
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
     worst = std::max(worst, (q - q_inf).cwiseAbs().maxCoeff());
     for (const auto& r : flow.reports()) {
       worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
@@ -102,26 +102,26 @@ TEST_CASE("a uniform flow stays uniform where lattice lines split an interface i
   // A cylinder along x in a cube, both sides' nodes on the circle of the cylinder's middle
   // plane, which the turn about the axis keeps in that plane: no face crosses it, and the
   // overlaps fall into two halves joined only by bridges (sliding_interface.cpp).
-  const mgfv::IdealGas gas{};
+  const evtol::mgfv::IdealGas gas{};
   const Eigen::Vector3d centre(0.5, 0.5, 0.5), axis = Eigen::Vector3d::UnitX();
-  const mgfv::StarShape cube = mgfv::star_box(centre, Eigen::Vector3d::Constant(0.5));
-  const mgfv::StarShape cylinder = mgfv::star_cylinder(centre, axis, 0.3, 0.25);
-  sliding::DomainTree tree;
-  tree.add_root("box", mgfv::star_shell(cylinder, cube, {{8, 6, 6}, 3, 1.0}, "interface_cylinder", nested::six("wall")));
-  tree.add_child("cylinder", mgfv::star_ball(cylinder, {{6, 6, 6}, 2, 1.0}, "interface_parent"), 0,
-                 sliding::DomainShape::cylinder, centre, axis, "interface_parent", "interface_cylinder");
-  const mgfv::Primitive far{1.0, Eigen::Vector3d(0.2, -0.15, 0.1), 1.0 / gas.gamma};
-  sliding::TreeConditions bcs(2);
-  bcs[0]["wall"] = {mgfv::BoundaryKind::far_field, far};
-  sliding::TreeFlow flow(std::move(tree), bcs, {});
+  const evtol::mgfv::StarShape cube = evtol::mgfv::star_box(centre, Eigen::Vector3d::Constant(0.5));
+  const evtol::mgfv::StarShape cylinder = evtol::mgfv::star_cylinder(centre, axis, 0.3, 0.25);
+  evtol::sliding::DomainTree tree;
+  tree.add_root("box", evtol::mgfv::star_shell(cylinder, cube, {{8, 6, 6}, 3, 1.0}, "interface_cylinder", nested::six("wall")));
+  tree.add_child("cylinder", evtol::mgfv::star_ball(cylinder, {{6, 6, 6}, 2, 1.0}, "interface_parent"), 0,
+                 evtol::sliding::DomainShape::cylinder, centre, axis, "interface_parent", "interface_cylinder");
+  const evtol::mgfv::Primitive far{1.0, Eigen::Vector3d(0.2, -0.15, 0.1), 1.0 / gas.gamma};
+  evtol::sliding::TreeConditions bcs(2);
+  bcs[0]["wall"] = {evtol::mgfv::BoundaryKind::far_field, far};
+  evtol::sliding::TreeFlow flow(std::move(tree), bcs, {});
   const double dt = 0.01;
   const auto at = [&](int step) {
-    return sliding::RelativeMotions{sliding::translation(step * dt * Eigen::Vector3d(0.1, 0.0, 0.05)),
-                                    sliding::rotation_about(centre, axis, 2.0 * std::numbers::pi * step * dt)};
+    return evtol::sliding::RelativeMotions{evtol::sliding::translation(step * dt * Eigen::Vector3d(0.1, 0.0, 0.05)),
+                                    evtol::sliding::rotation_about(centre, axis, 2.0 * std::numbers::pi * step * dt)};
   };
-  const mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
-  mgfv::States q = q_inf;
-  mgfv::DualTimeSettings inner;
+  const evtol::mgfv::States q_inf = uniform(gas, far, flow.grid().topology.cells);
+  evtol::mgfv::States q = q_inf;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 2;
   inner.relative_drop = 0.0;
   inner.absolute_floor = 0.0;
@@ -129,7 +129,7 @@ TEST_CASE("a uniform flow stays uniform where lattice lines split an interface i
   int bridges = 0;
   for (int step = 0; step < 50; ++step) {
     flow.begin_step(at(step), at(step + 1), dt, q);
-    (void)mgfv::solve_step(flow.op(), q, inner);
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
     worst = std::max(worst, (q - q_inf).cwiseAbs().maxCoeff());
     const auto& r = flow.reports().front();
     worst_closure = std::max({worst_closure, r.after_a.area, r.after_b.area, r.after_a.swept, r.after_b.swept});
@@ -147,7 +147,7 @@ struct Totals {
   double mass = 0.0, energy = 0.0;
 };
 
-Totals totals(const std::vector<double>& volume, const mgfv::States& q) {
+Totals totals(const std::vector<double>& volume, const evtol::mgfv::States& q) {
   Totals t;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     t.mass += volume[c] * q(0, c);
@@ -165,16 +165,16 @@ struct BoxRun {
   double change_mass = 0.0, change_energy = 0.0;
 };
 
-BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps, double sliver_fraction = 0.0) {
-  const mgfv::IdealGas gas{};
-  sliding::TreeFlow flow(nested::three_levels(), conditions(mgfv::BoundaryKind::slip_wall, {}), {},
-                         sliding::InterfaceSettings{sliver_fraction});
+BoxRun closed_box(const evtol::mgfv::DualTimeSettings& inner, int steps, double sliver_fraction = 0.0) {
+  const evtol::mgfv::IdealGas gas{};
+  evtol::sliding::TreeFlow flow(nested::three_levels(), conditions(evtol::mgfv::BoundaryKind::slip_wall, {}), {},
+                         evtol::sliding::InterfaceSettings{sliver_fraction});
   const double dt = 0.05, sphere_rate = 0.5, cylinder_rate = 2.0 * degree / dt;
   const Eigen::Vector3d still = Eigen::Vector3d::Zero();
   flow.begin_step(nested::motions(0.0, still, sphere_rate, cylinder_rate),
                   nested::motions(dt, still, sphere_rate, cylinder_rate), dt,
-                  uniform(gas, mgfv::still_air(gas), flow.grid().topology.cells));
-  mgfv::States q(5, flow.grid().topology.cells);
+                  uniform(gas, evtol::mgfv::still_air(gas), flow.grid().topology.cells));
+  evtol::mgfv::States q(5, flow.grid().topology.cells);
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const Eigen::Vector3d x = flow.op().geometry().cell_centre.col(c);
     const double bump = std::exp(-(x - Eigen::Vector3d(0.35, 0.2, -0.1)).squaredNorm() / 0.05);
@@ -185,13 +185,13 @@ BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps, double sliver_
   for (int step = 0; step < steps; ++step) {
     flow.begin_step(nested::motions(step * dt, still, sphere_rate, cylinder_rate),
                     nested::motions((step + 1) * dt, still, sphere_rate, cylinder_rate), dt, q);
-    const mgfv::States q0 = q;
-    (void)mgfv::solve_step(flow.op(), q, inner);
-    mgfv::States r;
+    const evtol::mgfv::States q0 = q;
+    (void)evtol::mgfv::solve_step(flow.op(), q, inner);
+    evtol::mgfv::States r;
     flow.op().residual(q, r);
     const auto& g = flow.op().geometry();
     const Totals before = totals(g.volume_old, q0), after = totals(g.volume_new, q);
-    mgfv::States vr = r;
+    evtol::mgfv::States vr = r;
     for (Eigen::Index c = 0; c < r.cols(); ++c) vr.col(c) *= g.volume_new[c];
     const Eigen::VectorXd remaining = vr.rowwise().sum();
     run.identity_mass = std::max(run.identity_mass, std::abs(after.mass - before.mass - remaining[0]) / after.mass);
@@ -209,7 +209,7 @@ BoxRun closed_box(const mgfv::DualTimeSettings& inner, int steps, double sliver_
 
 TEST_CASE("in a closed box with turning domains the totals change only by the remaining residuals",
           "[sliding][validation]") {
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 5;  // deliberately unconverged: the identity must hold anyway
   const double sliver_fraction = GENERATE(0.0, 0.03);  // with the slivers merged too
   const BoxRun run = closed_box(inner, 200, sliver_fraction);
@@ -223,7 +223,7 @@ TEST_CASE("in a closed box with turning domains the totals change only by the re
 
 TEST_CASE("with the inner loop driven to round-off the totals of the closed box stay constant",
           "[sliding][validation]") {
-  mgfv::DualTimeSettings inner;
+  evtol::mgfv::DualTimeSettings inner;
   inner.max_iterations = 400;
   inner.relative_drop = 0.0;
   inner.absolute_floor = 1e-15;

@@ -14,7 +14,7 @@
 #include "control/handling.hpp"
 #include "control/mixing.hpp"
 
-namespace control {
+namespace evtol::control {
 
 struct SpeedLimits {
   double min_radps;
@@ -48,4 +48,4 @@ struct HandlingRange {
 // +-min(max - w0, w0 - min). Throws std::invalid_argument if w0 lies outside the limits.
 HandlingRange handling_range(Channel channel, double hover_omega_radps, const SpeedLimits& limits);
 
-}  // namespace control
+}  // namespace evtol::control

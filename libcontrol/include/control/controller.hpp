@@ -12,7 +12,7 @@
 #include "control/paper_gains.hpp"
 #include "control/pd_law.hpp"
 
-namespace control {
+namespace evtol::control {
 
 struct ControllerSettings {
   ChannelGains gains;
@@ -49,4 +49,4 @@ class Controller {
   PdLaw climb_, roll_, yaw_, pitch_;
 };
 
-}  // namespace control
+}  // namespace evtol::control

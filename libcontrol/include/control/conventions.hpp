@@ -17,7 +17,7 @@
 #include <array>
 #include <cstddef>
 
-namespace control {
+namespace evtol::control {
 
 // Body-frame component indices of the rotation axes.
 inline constexpr int kRollAxis = 0;   // x
@@ -84,4 +84,4 @@ constexpr bool propeller_table_is_consistent() {
 }
 static_assert(propeller_table_is_consistent(), "kPropellerTable breaks the coaxial-quad rules");
 
-}  // namespace control
+}  // namespace evtol::control

@@ -5,7 +5,7 @@
 
 #include <numbers>
 
-namespace control {
+namespace evtol::control {
 
 inline constexpr double kKmPerHourInMps = 1.0 / 3.6;
 
@@ -49,4 +49,4 @@ class FlightTargets {
   bool yawing_ = false;
 };
 
-}  // namespace control
+}  // namespace evtol::control

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace control {
+namespace evtol::control {
 
 // Order shared by Handling, MixingTable columns, ChannelPlants and ChannelGains.
 enum class Channel { throttle, aileron, rudder, elevator };
@@ -29,4 +29,4 @@ inline Handling handling_from_vector(const Eigen::Vector4d& v) {
   return Handling{v(0), v(1), v(2), v(3)};
 }
 
-}  // namespace control
+}  // namespace evtol::control

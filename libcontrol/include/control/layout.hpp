@@ -7,7 +7,7 @@
 
 #include "control/conventions.hpp"
 
-namespace control {
+namespace evtol::control {
 
 struct Propeller {
   Eigen::Vector3d position_m;  // body frame, from the centre of mass
@@ -35,4 +35,4 @@ Layout coaxial_quad_layout(const CoaxialLayoutParams& params);
 // counter-clockwise rotors. Throws std::invalid_argument naming the offending propeller.
 void validate_layout(const Layout& layout);
 
-}  // namespace control
+}  // namespace evtol::control

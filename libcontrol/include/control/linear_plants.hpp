@@ -11,7 +11,7 @@
 #include "control/layout.hpp"
 #include "control/propeller_law.hpp"
 
-namespace control {
+namespace evtol::control {
 
 struct SisoPlant {
   double gain;                // [rate unit / s] per rad/s of handling
@@ -51,4 +51,4 @@ struct AirframeLinearisation {
 ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
                             const AirframeLinearisation& airframe);
 
-}  // namespace control
+}  // namespace evtol::control

@@ -8,7 +8,7 @@
 #include "control/handling.hpp"
 #include "control/layout.hpp"
 
-namespace control {
+namespace evtol::control {
 
 // Row i = propeller i+1, columns in Channel order; omega = M * (throttle, aileron, rudder,
 // elevator).
@@ -19,4 +19,4 @@ using MixingTable = Eigen::Matrix<double, 8, 4>;
 // pitches positive (front, x > 0). Validates the layout (validate_layout).
 MixingTable mixing_table(const Layout& layout);
 
-}  // namespace control
+}  // namespace evtol::control

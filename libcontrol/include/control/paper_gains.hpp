@@ -4,7 +4,7 @@
 #include "control/handling.hpp"
 #include "control/pd_law.hpp"
 
-namespace control {
+namespace evtol::control {
 
 // Channel order as everywhere: throttle (climb speed), aileron (roll rate p), rudder (yaw rate
 // q), elevator (pitch rate r).
@@ -31,4 +31,4 @@ inline const PdGains& gains_of(const ChannelGains& g, Channel ch) { return gains
 // why the project re-derives its gains with the paper's procedure (tune_pd) instead.
 ChannelGains paper_table5_gains();
 
-}  // namespace control
+}  // namespace evtol::control

@@ -11,7 +11,7 @@
 
 #include <optional>
 
-namespace control {
+namespace evtol::control {
 
 struct PdGains {
   double kp;  // handling [rad/s] per unit error
@@ -38,4 +38,4 @@ class PdLaw {
   std::optional<double> previous_error_;
 };
 
-}  // namespace control
+}  // namespace evtol::control

@@ -5,7 +5,7 @@
 // length L, speed U and density rho, so F = A* rho U^2 L^2 (w L/U)^2 = (A* rho L^4) w^2 and
 // likewise T = (B* rho L^5) w^2.
 
-namespace control {
+namespace evtol::control {
 
 // The paper's reference scales and nondimensional coefficients (Sec. 3.4, Table 3).
 inline constexpr double kPaperLength_m = 4.0;
@@ -59,4 +59,4 @@ inline double torque_slope(const PropellerLaw& law, double omega0) {
 double paper_eq13_thrust_slope(const PropellerLaw& law, double mass_kg, double g);
 double paper_eq14_torque_slope(const PropellerLaw& law, double mass_kg, double g);
 
-}  // namespace control
+}  // namespace evtol::control

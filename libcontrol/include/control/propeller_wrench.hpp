@@ -11,7 +11,7 @@
 #include "control/layout.hpp"
 #include "control/propeller_law.hpp"
 
-namespace control {
+namespace evtol::control {
 
 using PropellerSpeeds = std::array<double, 8>;  // rad/s, index 0 = propeller 1
 
@@ -38,4 +38,4 @@ enum class WrenchRow { thrust = 0, roll = 1, yaw = 2, pitch = 3 };
 Eigen::Matrix<double, 4, 8> wrench_effectiveness(const Layout& layout, const PropellerLaw& law,
                                                  const PropellerSpeeds& omega_radps);
 
-}  // namespace control
+}  // namespace evtol::control

@@ -12,7 +12,7 @@
 #include "control/linear_plants.hpp"
 #include "control/pd_law.hpp"
 
-namespace control {
+namespace evtol::control {
 
 struct LoopSettings {
   double interval_s;    // control interval (the PD update period) > 0
@@ -43,4 +43,4 @@ inline constexpr double kSettlingBand = 0.02;
 StepResponse step_response(const SisoPlant& plant, const PdGains& gains,
                            const LoopSettings& settings, double step, double duration_s);
 
-}  // namespace control
+}  // namespace evtol::control

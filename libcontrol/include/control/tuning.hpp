@@ -18,7 +18,7 @@
 
 #include "control/step_response.hpp"
 
-namespace control {
+namespace evtol::control {
 
 inline constexpr double kSettlingTolerance = 0.05;    // |settling / request - 1| accepted
 inline constexpr double kOvershootTolerance = 1e-9;  // "no overshoot", against round-off
@@ -50,4 +50,4 @@ class TuningError : public std::runtime_error {
 TuneResult tune_pd(const SisoPlant& plant, const LoopSettings& settings,
                    const TuneRequest& request);
 
-}  // namespace control
+}  // namespace evtol::control

@@ -44,7 +44,7 @@
 
 #include "mgfv/euler_operator.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 enum class DiskLoading {
   uniform,  // thrust per unit area constant over the disk
@@ -109,4 +109,4 @@ class DiskSources {
   std::vector<Selected> selected_;
 };
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -19,7 +19,7 @@
 
 #include "mgfv/euler_operator.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 enum class InnerScheme { runge_kutta, lu_sgs, newton_krylov };
 
@@ -67,4 +67,4 @@ struct InnerReport {
 /// Solves the step that `op.begin_step` prepared, starting from q (usually q^n), in place.
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& settings);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

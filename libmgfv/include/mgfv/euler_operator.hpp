@@ -23,7 +23,7 @@
 #include "mgfv/step_geometry.hpp"
 #include "mgfv/topology.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 /// Conserved states, one column per cell.
 using States = Eigen::Matrix<double, 5, Eigen::Dynamic>;
@@ -234,4 +234,4 @@ class EulerOperator {
   ResidualTimes times_;
 };
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct State1d {
   double rho, u, p;
@@ -89,4 +89,4 @@ class ExactRiemann {
   double g_, cl_ = 0.0, cr_ = 0.0, ps_ = 0.0, us_ = 0.0;
 };
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

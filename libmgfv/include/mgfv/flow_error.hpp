@@ -9,7 +9,7 @@
 
 #include "mgfv/ideal_gas.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 class FlowError : public std::runtime_error {
  public:
@@ -25,4 +25,4 @@ class FlowError : public std::runtime_error {
   std::int32_t cell_;
 };
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 /// Conserved variables q = (rho, rho u, rho v, rho w, e), e the total energy per unit volume.
 using Conserved = Eigen::Matrix<double, 5, 1>;
@@ -65,4 +65,4 @@ struct IdealGas {
   return Primitive{1.0, Eigen::Vector3d::Zero(), 1.0 / gas.gamma};
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -27,7 +27,7 @@
 // needs two divisions per cell and variable instead of one per face.
 #include <algorithm>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 enum class Limiter { none, barth_jespersen, venkatakrishnan, van_leer_recast };
 
@@ -70,4 +70,4 @@ enum class Limiter { none, barth_jespersen, venkatakrishnan, van_leer_recast };
   return 1.0;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

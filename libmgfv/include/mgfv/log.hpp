@@ -5,7 +5,7 @@
 
 #include <spdlog/logger.h>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 /// The logger in use; never null.
 spdlog::logger& logger();
@@ -13,4 +13,4 @@ spdlog::logger& logger();
 /// Replaces the logger; passing nullptr restores the silent default.
 void set_logger(std::shared_ptr<spdlog::logger> logger);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

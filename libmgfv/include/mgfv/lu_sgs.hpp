@@ -29,7 +29,7 @@
 
 #include "mgfv/euler_operator.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 class LuSgs {
  public:
@@ -58,4 +58,4 @@ class LuSgs {
   Eigen::Matrix<double, 4, Eigen::Dynamic> level_velocity_pressure_;  // its u and p, once per cell
 };
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -36,7 +36,7 @@
 
 #include <Eigen/Core>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 using Index = std::int32_t;
 
@@ -248,4 +248,4 @@ using BoundaryClassifier = std::function<std::string(const Eigen::Vector3d& cent
                                                      const Eigen::Vector3d& area_vector)>;
 void tag_boundary_faces(Mesh& mesh, const BoundaryClassifier& name_of);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -11,7 +11,7 @@
 
 #include "mgfv/mesh.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 inline constexpr std::array<std::string_view, 6> box_tag_names = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
 
@@ -44,4 +44,4 @@ inline constexpr std::array<std::string_view, 6> box_tag_names = {"xmin", "xmax"
 /// faces if they are not built.
 void jitter(Mesh& mesh, double amplitude_fraction, std::uint64_t seed);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

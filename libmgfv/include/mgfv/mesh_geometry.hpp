@@ -25,7 +25,7 @@
 
 #include "mgfv/mesh.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 /// Area vector of the triangle (a, b, c), right-handed: (b - a) x (c - a) / 2.
 [[nodiscard]] inline Eigen::Vector3d triangle_area_vector(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -85,4 +85,4 @@ void compute_cell_geometry(const Mesh& mesh, const NodeCoords& x, CellGeometry& 
 [[nodiscard]] std::vector<double> own_face_tetrahedra(const Mesh& mesh, const NodeCoords& x, Index c);
 [[nodiscard]] double cell_volume_from_own_faces(const Mesh& mesh, const NodeCoords& x, Index c);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -16,7 +16,7 @@
 
 #include "mgfv/mesh.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct MeshCheckOptions {
   double closure_tolerance = 1e-12;
@@ -41,4 +41,4 @@ MeshReport check_mesh(const Mesh& mesh, const NodeCoords& x, const MeshCheckOpti
 /// One line for a log.
 [[nodiscard]] std::string describe(const MeshReport& report);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

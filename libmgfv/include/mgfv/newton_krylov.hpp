@@ -14,7 +14,7 @@
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/lu_sgs.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct KrylovReport {
   int products = 0;                // Jacobian products, each one residual evaluation
@@ -28,4 +28,4 @@ struct KrylovReport {
 KrylovReport newton_krylov_update(EulerOperator& op, const States& q, const States& r, double cfl, int dimension,
                                   double tolerance, LuSgs& preconditioner, States& dq);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

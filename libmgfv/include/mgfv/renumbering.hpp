@@ -8,7 +8,7 @@
 
 #include "mgfv/mesh.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct CellRenumbering {
   std::vector<Index> new_to_old;  // new cell c was cell new_to_old[c]
@@ -32,4 +32,4 @@ struct CellRenumbering {
 /// bandwidth before and after at info level.
 CellRenumbering renumber_cells(Mesh& mesh);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -21,7 +21,7 @@
 
 #include "mgfv/ideal_gas.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct RoeSettings {
   /// Harten's delta0: |lambda| -> (lambda^2 + delta^2) / (2 delta) where |lambda| < delta,
@@ -145,4 +145,4 @@ struct WaveState {
   return max_wave_speed(gas, wave_state(gas, left), wave_state(gas, right), n, grid_normal_speed);
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

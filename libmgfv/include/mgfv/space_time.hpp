@@ -15,7 +15,7 @@
 
 #include "mgfv/mesh_geometry.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 struct SpaceTimeArea {
   Eigen::Vector3d mean_area = Eigen::Vector3d::Zero();  // S̄ over the step
@@ -35,4 +35,4 @@ struct SpaceTimeArea {
   return st;
 }
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -50,7 +50,7 @@
 
 #include "mgfv/mesh.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 enum class StarKind { box, sphere, cylinder };
 
@@ -124,4 +124,4 @@ struct StarGrid {
 [[nodiscard]] Mesh star_shell(const StarShape& inner, const StarShape& outer, const StarGrid& grid,
                               std::string_view inner_tag, const std::array<std::string, 6>& outer_tags);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -10,7 +10,7 @@
 
 #include "mgfv/topology.hpp"
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 using NodePositions = Eigen::Matrix3Xd;  // one column per node
 
@@ -26,4 +26,4 @@ struct StepGeometry {
 [[nodiscard]] StepGeometry step_geometry(const SolverTopology& topo, const NodePositions& old_nodes,
                                          const NodePositions& new_nodes);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace mgfv {
+namespace evtol::mgfv {
 
 class Mesh;
 struct NodeCoords;
@@ -36,4 +36,4 @@ struct SolverTopology {
 /// Node positions as one column per node.
 [[nodiscard]] Eigen::Matrix3Xd node_positions(const NodeCoords& coords);
 
-}  // namespace mgfv
+}  // namespace evtol::mgfv

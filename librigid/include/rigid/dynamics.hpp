@@ -9,7 +9,7 @@
 #include "rigid/state.hpp"
 #include "rigid/wrench.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 // Time derivative of a State.
 struct StateDerivative {
@@ -30,4 +30,4 @@ Eigen::Quaterniond quaternion_rate(const Eigen::Quaterniond& q, const Eigen::Vec
 // state's orientation.
 StateDerivative derivative(const Model& model, const State& state, const Wrench& wrench);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

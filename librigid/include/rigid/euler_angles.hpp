@@ -14,7 +14,7 @@
 
 #include <Eigen/Geometry>
 
-namespace rigid {
+namespace evtol::rigid {
 
 struct EulerAngles {
   double roll = 0.0;   // about x [rad]
@@ -25,4 +25,4 @@ struct EulerAngles {
 EulerAngles euler_angles(const Eigen::Quaterniond& body_to_world);
 Eigen::Quaterniond from_euler_angles(const EulerAngles& angles);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

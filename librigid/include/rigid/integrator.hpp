@@ -15,7 +15,7 @@
 #include "rigid/state.hpp"
 #include "rigid/wrench.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 // The wrench acting at time t [s] on the body in state s. Called four times per step, at the
 // stage times t, t + dt/2 (twice) and t + dt with the stage states; it may return either frame.
@@ -29,4 +29,4 @@ State step(const Model& model, const State& state, double t, double dt, const Wr
 // its world components, a body wrench turns with the body (it is re-expressed at each stage).
 State step(const Model& model, const State& state, double dt, const Wrench& wrench);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -6,7 +6,7 @@
 #include "rigid/model.hpp"
 #include "rigid/state.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 double translational_kinetic_energy(const Model& model, const State& state);  // ½ m v² [J]
 double rotational_kinetic_energy(const Model& model, const State& state);     // ½ ω·Iω [J]
@@ -20,4 +20,4 @@ Eigen::Vector3d angular_momentum_world(const Model& model, const State& state);
 // Angular momentum about a fixed world point: R I ω + (x − point) × m v [kg m^2/s].
 Eigen::Vector3d angular_momentum_about(const Model& model, const State& state, const Eigen::Vector3d& point);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

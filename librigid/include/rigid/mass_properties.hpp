@@ -8,7 +8,7 @@
 #include "rigid/principal_axes.hpp"
 #include "rigid/surface.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 // Geometric moments of the enclosed volume (unit density).
 struct VolumeIntegrals {
@@ -41,4 +41,4 @@ MassProperties mass_properties(const Surface& surface, double mass);
 // using it has its position at the centroid (mass_properties(...).centroid mapped to the world).
 Model model_from_surface(const Surface& surface, double mass);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

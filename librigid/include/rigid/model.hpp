@@ -1,10 +1,10 @@
 #pragma once
-// The fixed part of a rigid body: mass and inertia tensor (the changing part is rigid::State).
+// The fixed part of a rigid body: mass and inertia tensor (the changing part is evtol::rigid::State).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-namespace rigid {
+namespace evtol::rigid {
 
 // Mass [kg] and inertia tensor [kg m^2] about the centre of mass, in body axes.
 // The constructor validates, so that every Model that exists is physical: mass finite and
@@ -28,4 +28,4 @@ class Model {
   Eigen::LLT<Eigen::Matrix3d> inertia_llt_;
 };
 
-}  // namespace rigid
+}  // namespace evtol::rigid

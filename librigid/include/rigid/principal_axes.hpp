@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-namespace rigid {
+namespace evtol::rigid {
 
 // I = axes * diag(moments) * axes^T, moments ascending, axes orthonormal and right-handed
 // (det(axes) = +1; the sign of each column is otherwise arbitrary).
@@ -15,4 +15,4 @@ struct PrincipalAxes {
 // The tensor is symmetrised before the decomposition; no other check is made here.
 PrincipalAxes principal_axes(const Eigen::Matrix3d& inertia);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

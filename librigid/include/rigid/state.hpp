@@ -1,10 +1,10 @@
 #pragma once
-// The changing part of a rigid body (the fixed part is rigid::Model).
+// The changing part of a rigid body (the fixed part is evtol::rigid::Model).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace rigid {
+namespace evtol::rigid {
 
 // World frame (docs/design.md): right-handed, x forward, y up, z to starboard. Body frame: the axes in
 // which Model::inertia is given, origin at the centre of mass.
@@ -16,4 +16,4 @@ struct State {
   Eigen::Vector3d angular_velocity{Eigen::Vector3d::Zero()};  // body frame [rad/s]
 };
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace rigid {
+namespace evtol::rigid {
 
 // Vertices (N x 3) [m] and triangles (M x 3 zero-based vertex indices). Orientation: each
 // triangle's vertices run counter-clockwise seen from outside, so that (b − a) × (c − a) points
@@ -39,4 +39,4 @@ Surface flipped(const Surface& surface);
 void append(Surface& into, const Surface& part);
 Surface merged(const std::vector<Surface>& parts);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -7,7 +7,7 @@
 
 #include "rigid/surface.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 // What is wrong with a surface; thrown by check_closed_surface and the mass-property functions.
 // `vertices` names the offending edge (two vertex indices) or triangle (three) where there is
@@ -42,4 +42,4 @@ class SurfaceError : public std::invalid_argument {
 // in that order and the first failure found is reported. Returns the enclosed volume [m^3].
 double check_closed_surface(const Surface& surface);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

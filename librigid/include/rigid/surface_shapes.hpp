@@ -6,7 +6,7 @@
 
 #include "rigid/surface.hpp"
 
-namespace rigid {
+namespace evtol::rigid {
 
 // Box with edge lengths size = (a, b, c) along x, y, z: 8 vertices, 12 triangles.
 Surface box(const Eigen::Vector3d& size);
@@ -21,4 +21,4 @@ Surface icosphere(double radius, int subdivisions);
 // 2·segments + 2 vertices, 4·segments triangles. segments >= 3.
 Surface cylinder(double radius, double length, int segments);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace rigid {
+namespace evtol::rigid {
 
 enum class Frame { world, body };
 
@@ -24,7 +24,7 @@ struct Wrench {
 };
 
 // The same physical wrench with components in `target`. `body_to_world` is the body's orientation
-// (rigid::State::orientation); the torque stays about the centre of mass (a pure rotation of
+// (evtol::rigid::State::orientation); the torque stays about the centre of mass (a pure rotation of
 // components, no change of reference point).
 Wrench expressed_in(const Wrench& wrench, Frame target, const Eigen::Quaterniond& body_to_world);
 Wrench to_world(const Wrench& wrench, const Eigen::Quaterniond& body_to_world);
@@ -41,4 +41,4 @@ Wrench add(const Wrench& a, const Wrench& b, const Eigen::Quaterniond& body_to_w
 inline constexpr double standard_gravity = 9.80665;
 Wrench gravity(double mass, double g = standard_gravity);
 
-}  // namespace rigid
+}  // namespace evtol::rigid

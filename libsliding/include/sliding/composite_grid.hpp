@@ -12,10 +12,10 @@
 #include "mgfv/topology.hpp"
 #include "sliding/domain_tree.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 
 struct CompositeGrid {
-  mgfv::SolverTopology topology;
+  evtol::mgfv::SolverTopology topology;
   std::vector<std::int32_t> cell_begin, node_begin, face_begin;  // per domain + 1
   std::vector<std::string> tag_names;                            // global tag index -> "<domain>/<tag>"
   std::vector<int> tag_domain;                                   // global tag index -> domain
@@ -34,4 +34,4 @@ struct CompositeGrid {
 [[nodiscard]] Eigen::Matrix3Xd composite_nodes(const DomainTree& tree, const CompositeGrid& grid,
                                                const std::vector<RigidMotion>& poses);
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -19,7 +19,7 @@
 #include "mgfv/mesh.hpp"
 #include "sliding/rigid_motion.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 
 enum class DomainShape { root, sphere, cylinder };
 
@@ -27,7 +27,7 @@ enum class DomainShape { root, sphere, cylinder };
 
 struct Domain {
   std::string name;
-  mgfv::Mesh mesh;  // faces built, nodes at the reference pose
+  evtol::mgfv::Mesh mesh;  // faces built, nodes at the reference pose
   int parent = -1;  // -1 for the root
   DomainShape shape = DomainShape::root;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // reference pose (sphere, cylinder)
@@ -47,13 +47,13 @@ class DomainTree {
  public:
   /// The root: translation only. Builds the mesh's faces if needed. Throws TreeError if the
   /// tree has a root already or the name is empty.
-  int add_root(std::string name, mgfv::Mesh mesh);
+  int add_root(std::string name, evtol::mgfv::Mesh mesh);
   /// A child of `parent` that rotates about `centre` (sphere: any axis) or about the line
   /// through `centre` along `axis` (cylinder). The interface is the child's faces tagged
   /// `tag_in_self` against the parent's faces tagged `tag_in_parent`. Throws TreeError for an
   /// unknown parent, a repeated name, a root shape, a zero axis, or a tag missing or without
   /// faces on either side (naming the domain and the tag).
-  int add_child(std::string name, mgfv::Mesh mesh, int parent, DomainShape shape, const Eigen::Vector3d& centre,
+  int add_child(std::string name, evtol::mgfv::Mesh mesh, int parent, DomainShape shape, const Eigen::Vector3d& centre,
                 const Eigen::Vector3d& axis, std::string tag_in_self, std::string tag_in_parent);
 
   [[nodiscard]] const std::vector<Domain>& domains() const { return domains_; }
@@ -81,4 +81,4 @@ void check_motions(const DomainTree& tree, const RelativeMotions& motions, doubl
 /// World poses P_k = P_parent R_k (after check_motions).
 [[nodiscard]] std::vector<RigidMotion> world_poses(const DomainTree& tree, const RelativeMotions& motions);
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 
-namespace sliding {
+namespace evtol::sliding {
 
 using Normals4 = Eigen::Matrix<double, 4, Eigen::Dynamic>;  // rows: area x, y, z, swept volume
 
@@ -45,4 +45,4 @@ struct ClosureError {
 [[nodiscard]] ClosureError closure_error(const ClosureGraph& graph, const Normals4& targets, const Normals4& normals,
                                          bool side_a);
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -5,7 +5,7 @@
 // Every domain's node positions at t^n and t^{n+1} follow from such compositions.
 #include <Eigen/Core>
 
-namespace sliding {
+namespace evtol::sliding {
 
 /// A proper rigid motion x -> R x + t (R orthonormal, det R = +1).
 struct RigidMotion {
@@ -28,4 +28,4 @@ struct RigidMotion {
 /// Throws std::invalid_argument for an axis of zero or non-finite length.
 [[nodiscard]] RigidMotion rotation_about(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis, double angle);
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -17,7 +17,7 @@
 #include "sliding/composite_grid.hpp"
 #include "sliding/interface_closure.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 
 /// A side whose faces find no partner on the other side; the message lists them.
 class InterfaceError : public std::runtime_error {
@@ -44,7 +44,7 @@ struct InterfaceSettings {
   // Pairs are kept wherever dropping them would leave a face without a sub-face or split the
   // overlap graph. 0 (the default here): every pair is a sub-face. Uniform flow, the closed
   // box's conservation and Sod's problem across a turning cylinder are tested with 0.03 as with
-  // 0 (sliding_validation); the coupled flight uses 0.03 (evtol::cfd::CfdSettings). How many
+  // 0 (sliding_validation); the coupled flight uses 0.03 (evtol::fsi::CfdSettings). How many
   // sub-faces each fraction leaves on the aircraft grid: docs/results.md.
   double sliver_fraction = 0.0;
 };
@@ -59,9 +59,9 @@ class SlidingInterface {
   /// the child's at t^{n+1/2}. Throws InterfaceError listing (up to 10) faces of either side
   /// that overlap nothing on the other. Touches nothing but `out`, so different interfaces
   /// may couple at once (TreeFlow couples them in parallel).
-  InterfaceReport couple(const mgfv::SolverTopology& topology, const mgfv::StepGeometry& geometry,
+  InterfaceReport couple(const evtol::mgfv::SolverTopology& topology, const evtol::mgfv::StepGeometry& geometry,
                          const Eigen::Matrix3Xd& x_old, const Eigen::Matrix3Xd& x_new, const Eigen::Vector3d& centre,
-                         mgfv::CouplingFaces& out) const;
+                         evtol::mgfv::CouplingFaces& out) const;
 
   [[nodiscard]] int child() const { return child_; }
   [[nodiscard]] const std::vector<std::int32_t>& faces_a() const { return faces_a_; }
@@ -74,4 +74,4 @@ class SlidingInterface {
   std::vector<std::int32_t> faces_a_, faces_b_;  // composite face indices of either side
 };
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-namespace sliding {
+namespace evtol::sliding {
 
 /// Triangles of one side, oriented away from the centre (counter-clockwise seen from outside).
 struct StarTriangles {
@@ -57,4 +57,4 @@ struct StarIntersection {
 void for_each_overlap(const StarTriangles& side_a, const StarTriangles& side_b, const Eigen::Vector3d& centre,
                       const std::function<void(const TriangleOverlap&)>& visit);
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -1,7 +1,7 @@
 #pragma once
 // The flow operator of libmgfv on a domain tree: the composite grid of all domains, its
 // interfaces, and per physical step the node positions from the domains' motions and the
-// interfaces' coupling faces. The inner iterations are libmgfv's own (mgfv::solve_step on
+// interfaces' coupling faces. The inner iterations are libmgfv's own (evtol::mgfv::solve_step on
 // op()); since the coupling faces are faces of the operator, the fluxes across every
 // interface are exchanged at every residual evaluation, i.e. at every inner stage.
 #include <map>
@@ -13,17 +13,17 @@
 #include "sliding/domain_tree.hpp"
 #include "sliding/sliding_interface.hpp"
 
-namespace sliding {
+namespace evtol::sliding {
 
 /// Per domain, the boundary condition of each of its tags except the interface tags (which
 /// are set by the tree: the child's own and the parent's hole).
-using TreeConditions = std::vector<std::map<std::string, mgfv::BoundaryCondition>>;
+using TreeConditions = std::vector<std::map<std::string, evtol::mgfv::BoundaryCondition>>;
 
 class TreeFlow {
  public:
   /// Throws TreeError naming the domain and tag for a tag without a condition, a condition for
   /// a tag that the domain's mesh does not have, or one given for an interface tag.
-  TreeFlow(DomainTree tree, const TreeConditions& conditions, mgfv::OperatorSettings settings,
+  TreeFlow(DomainTree tree, const TreeConditions& conditions, evtol::mgfv::OperatorSettings settings,
            InterfaceSettings interfaces = {});
 
   /// Moves the grids from the motions at t^n to those at t^{n+1} (check_motions on both),
@@ -31,10 +31,10 @@ class TreeFlow {
   /// OpenMP threads, their coupling faces joined in interface order, so that the result is the
   /// same bit for bit on any thread count.
   void begin_step(const RelativeMotions& old_motions, const RelativeMotions& new_motions, double dt,
-                  const mgfv::States& q_old);
+                  const evtol::mgfv::States& q_old);
 
-  [[nodiscard]] mgfv::EulerOperator& op() { return op_; }
-  [[nodiscard]] const mgfv::EulerOperator& op() const { return op_; }
+  [[nodiscard]] evtol::mgfv::EulerOperator& op() { return op_; }
+  [[nodiscard]] const evtol::mgfv::EulerOperator& op() const { return op_; }
   [[nodiscard]] const DomainTree& tree() const { return tree_; }
   [[nodiscard]] const CompositeGrid& grid() const { return grid_; }
   [[nodiscard]] const std::vector<SlidingInterface>& interfaces() const { return interfaces_; }
@@ -52,10 +52,10 @@ class TreeFlow {
  private:
   DomainTree tree_;
   CompositeGrid grid_;
-  mgfv::EulerOperator op_;
+  evtol::mgfv::EulerOperator op_;
   std::vector<SlidingInterface> interfaces_;
   std::vector<InterfaceReport> reports_;
   StepTimes times_;
 };
 
-}  // namespace sliding
+}  // namespace evtol::sliding

@@ -1,7 +1,7 @@
 # A downstream project: nothing but find_package(evtol) and the exported targets.
 cmake_minimum_required(VERSION 3.25)
 project(evtol_consumer LANGUAGES CXX)
-find_package(evtol 0.1 REQUIRED)
+find_package(evtol 0.2 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE evtol::evtol)
 add_executable(consumer_rigid_only rigid_only.cpp)

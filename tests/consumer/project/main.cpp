@@ -12,19 +12,19 @@
 #include "sliding/rigid_motion.hpp"
 
 int main() {
-  mgfv::set_logger(nullptr);
-  const mgfv::IdealGas gas{};
-  const bool gas_ok = std::abs(gas.sound_speed(mgfv::still_air(gas)) - 1.0) < 1e-15;
+  evtol::mgfv::set_logger(nullptr);
+  const evtol::mgfv::IdealGas gas{};
+  const bool gas_ok = std::abs(gas.sound_speed(evtol::mgfv::still_air(gas)) - 1.0) < 1e-15;
 
-  const rigid::Model box = rigid::model_from_surface(rigid::box(Eigen::Vector3d(4.0, 2.0, 4.0)), 400.0);
+  const evtol::rigid::Model box = evtol::rigid::model_from_surface(evtol::rigid::box(Eigen::Vector3d(4.0, 2.0, 4.0)), 400.0);
   const bool rigid_ok = std::abs(box.inertia()(1, 1) - 400.0 * 32.0 / 12.0) < 1e-9;
-  const rigid::State moved = rigid::step(box, rigid::State{}, 0.01, rigid::Wrench::in_world(Eigen::Vector3d(400.0, 0, 0)));
+  const evtol::rigid::State moved = evtol::rigid::step(box, evtol::rigid::State{}, 0.01, evtol::rigid::Wrench::in_world(Eigen::Vector3d(400.0, 0, 0)));
   const bool step_ok = std::abs(moved.velocity.x() - 0.01) < 1e-15;
 
-  const double w0 = control::hover_speed(control::default_propeller_law(), 400.0, 9.80665);
+  const double w0 = evtol::control::hover_speed(evtol::control::default_propeller_law(), 400.0, 9.80665);
   const bool control_ok = std::abs(w0 - 189.66) < 0.01;
 
-  const auto turn = sliding::rotation_about(Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d::UnitY(), 0.5);
+  const auto turn = evtol::sliding::rotation_about(Eigen::Vector3d(1.0, 2.0, 3.0), Eigen::Vector3d::UnitY(), 0.5);
   const bool sliding_ok = (turn.apply(Eigen::Vector3d(1.0, 2.0, 3.0)) - Eigen::Vector3d(1.0, 2.0, 3.0)).norm() < 1e-15;
 
   if (!(gas_ok && rigid_ok && step_ok && control_ok && sliding_ok)) {

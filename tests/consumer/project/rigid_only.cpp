@@ -1,4 +1,4 @@
 // evtol::rigid alone pulls in Eigen and nothing else.
 #include "rigid/model.hpp"
 
-int main() { return rigid::Model(1.0, Eigen::Matrix3d::Identity()).mass() == 1.0 ? 0 : 1; }
+int main() { return evtol::rigid::Model(1.0, Eigen::Matrix3d::Identity()).mass() == 1.0 ? 0 : 1; }
