@@ -45,7 +45,7 @@ evtol_with_display() {
 # (grid_mesh_tests), and the six unit tests that take over 20 s each under the sanitizers (EVTOL_
 # ASAN_SLOW: 24 s to 6 min each, 14 minutes together, measured); the code they run is in large
 # part the same that the other tests of these programs exercise.
-EVTOL_ASAN_PROGRAMS="rigid_tests control_tests mgfv_tests sliding_tests flight_tests grid_layout_tests app_tests fsi_tests"
+EVTOL_ASAN_PROGRAMS="rigid_tests control_tests mgfv_tests sliding_tests flight_tests grid_layout_tests io_tests app_tests fsi_tests"
 EVTOL_ASAN_SLOW="the flux level damps an unresolved acoustic wave|the implicit inner schemes and the Runge-Kutta march converge|a uniform flow stays uniform to round-off on a deforming, rotating tetrahedral|the aircraft's interfaces close while the rotors spin|a step that starts below the floor keeps|in a closed box the totals change only by"
 evtol_asan_tests() {
   cd "$EVTOL_ROOT" || exit 1
