@@ -101,6 +101,12 @@ std::vector<KeySpec> make_keys() {
   k.push_back(number("aircraft.layout.coaxial_spacing_m", "m", positive(), "upper to lower rotor plane of a pair"));
   k.push_back(number("aircraft.layout.propeller_cylinder_radius_m", "m", positive(), "radius of a propeller domain"));
   k.push_back(number("aircraft.layout.propeller_cylinder_height_m", "m", positive(), "height of a propeller domain"));
+  k.push_back(integer("aircraft.rotor_ring.rotors", whole_between(4, 12),
+                      "model mode: this many rotors (even) on a flat ring instead of the four coaxial pairs (optional table)"));
+  k.push_back(number("aircraft.rotor_ring.radius_m", "m", positive(), "the ring's radius about the vertical axis through the centre of mass"));
+  k.push_back(number("aircraft.rotor_ring.height_m", "m", any(), "the ring's height above the centre of mass"));
+  k.push_back(number("aircraft.rotor_ring.first_azimuth_deg", "deg", any(),
+                     "the first rotor's azimuth from +x towards +z (45: a quadrotor in X); spins alternate from clockwise"));
   // [propellers]
   k.push_back(number("propellers.thrust_coeff_Ns2", "N s^2", positive(), "A of the propeller law T = A w^2 (Eq. 15)"));
   k.push_back(number("propellers.torque_coeff_Nms2", "N m s^2", positive(), "B of the propeller law Q = B w^2 (Eq. 16)"));

@@ -59,6 +59,16 @@ flight::FlightCase read_flight_keys(CaseFile& c) {
   f.g = c.number_or("aircraft.gravity_mps2", f.g);
   f.start_clearance_m = c.number_or("aircraft.start_clearance_m", f.start_clearance_m);
   read_geometry(c, f.geometry);
+  if (c.has("aircraft.rotor_ring.rotors") || c.has("aircraft.rotor_ring.radius_m")) {
+    evtol::control::RingLayoutParams ring;
+    if (!c.has("aircraft.rotor_ring.rotors")) throw c.error_at("aircraft.rotor_ring.radius_m", "the rotor ring needs its `rotors` too");
+    ring.rotors = static_cast<int>(c.integer_or("aircraft.rotor_ring.rotors", 0));
+    if (ring.rotors % 2 != 0) throw c.error_at("aircraft.rotor_ring.rotors", "must be even (the spins alternate)");
+    ring.radius_m = c.number("aircraft.rotor_ring.radius_m");
+    ring.height_m = c.number_or("aircraft.rotor_ring.height_m", 0.0);
+    ring.first_azimuth_deg = c.number_or("aircraft.rotor_ring.first_azimuth_deg", 45.0);
+    f.rotor_ring = ring;
+  }
 
   f.law.thrust_coeff = c.number("propellers.thrust_coeff_Ns2");
   f.law.torque_coeff = c.number("propellers.torque_coeff_Nms2");
@@ -126,6 +136,11 @@ MeshCase read_mesh_case(CaseFile& c) {
   c.bind_registry(&find_flight_case_key);
   flight::FlightCase f = read_flight_keys(c);
   const grid::GridParams g = read_grid_params(c);
+  if (f.rotor_ring) {
+    throw c.error_at("aircraft.rotor_ring.rotors",
+                     "the grids of `evtol mesh`, `propcal` and the CFD flights have the four coaxial pairs' eight rotors; "
+                     "a rotor ring flies in model mode (`evtol fly --aero model`, `evtol tune`) only");
+  }
   MeshCase m{f, g, read_cfd_settings(c, g.length_scale_m, f.drag.air_density_kgpm3), read_propcal_settings(c)};
   c.reject_unknown_keys();
   finish_flight_case(c, m.flight);

@@ -111,7 +111,8 @@ void write_history(const std::vector<flight::FlightSample>& history, double star
   fmt::format_to(std::back_inserter(b),
                  "t_s,altitude_m,climb_rate_mps,roll_deg,pitch_deg,yaw_deg,roll_rate_radps,yaw_rate_radps,"
                  "pitch_rate_radps,throttle,aileron,rudder,elevator");
-  for (int i = 1; i <= 8; ++i) fmt::format_to(std::back_inserter(b), ",omega{}_radps", i);
+  const std::size_t rotors = history.empty() ? 0 : history.front().omega_radps.size();
+  for (std::size_t i = 1; i <= rotors; ++i) fmt::format_to(std::back_inserter(b), ",omega{}_radps", i);
   fmt::format_to(std::back_inserter(b),
                  ",force_y_N,torque_y_Nm,rotor_torque_y_Nm,target_altitude_m,yawing,ground_clearance_m,x_m,z_m,"
                  "unallocated_rudder_radps{}\n", extra.header);

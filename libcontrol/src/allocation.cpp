@@ -9,7 +9,7 @@ namespace evtol::control {
 
 namespace {
 
-using Vector8 = Eigen::Matrix<double, 8, 1>;
+using Eigen::VectorXd;
 
 constexpr int col(Channel c) { return static_cast<int>(channel_index(c)); }
 
@@ -21,10 +21,10 @@ void validate_limits(const SpeedLimits& limits) {
 
 // Interval of t such that min <= base + t * column <= max for every propeller; base must
 // already lie within the limits, so the interval contains 0.
-HandlingRange scalar_room(const Vector8& base, const Vector8& column, const SpeedLimits& limits) {
+HandlingRange scalar_room(const VectorXd& base, const VectorXd& column, const SpeedLimits& limits) {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 8; ++i) {
+  for (Eigen::Index i = 0; i < column.size(); ++i) {
     const double c = column(i);
     if (c > 0.0) {
       hi = std::min(hi, (limits.max_radps - base(i)) / c);
@@ -51,13 +51,14 @@ Allocation allocate(const MixingTable& mixing, const Handling& demand, const Spe
   validate_limits(limits);
   if (!as_vector(demand).allFinite())
     throw std::invalid_argument("allocate: non-finite handling demand");
-  const Vector8 collective = mixing.col(col(Channel::throttle));
+  if (mixing.rows() == 0) throw std::invalid_argument("allocate: a mixing table without propellers");
+  const VectorXd collective = mixing.col(col(Channel::throttle));
   const double c = collective(0);
   if (!(c > 0.0) || (collective.array() != c).any())
     throw std::invalid_argument("allocate: the throttle column must be one positive constant");
 
   // 1. Roll/pitch, scaled together if their spread cannot fit at any collective.
-  Vector8 roll_pitch = mixing.col(col(Channel::aileron)) * demand.aileron +
+  VectorXd roll_pitch = mixing.col(col(Channel::aileron)) * demand.aileron +
                        mixing.col(col(Channel::elevator)) * demand.elevator;
   const double spread = roll_pitch.maxCoeff() - roll_pitch.minCoeff();
   const double range = limits.max_radps - limits.min_radps;
@@ -72,16 +73,17 @@ Allocation allocate(const MixingTable& mixing, const Handling& demand, const Spe
   const double t_hi = (limits.max_radps - roll_pitch.maxCoeff()) / c;
   const double throttle =
       t_lo <= t_hi ? std::clamp(demand.throttle, t_lo, t_hi) : 0.5 * (t_lo + t_hi);
-  Vector8 base = collective * throttle + roll_pitch;
-  for (int i = 0; i < 8; ++i) base(i) = std::clamp(base(i), limits.min_radps, limits.max_radps);
+  VectorXd base = collective * throttle + roll_pitch;
+  base = base.cwiseMax(limits.min_radps).cwiseMin(limits.max_radps);
 
   // 3. Yaw: whatever room is left, nothing else is moved for it.
-  const Vector8 yaw_column = mixing.col(col(Channel::rudder));
+  const VectorXd yaw_column = mixing.col(col(Channel::rudder));
   const HandlingRange room = scalar_room(base, yaw_column, limits);
   const double rudder = std::clamp(demand.rudder, room.min, room.max);
 
   Allocation out{};
-  for (int i = 0; i < 8; ++i)
+  out.omega_radps.resize(static_cast<std::size_t>(mixing.rows()));
+  for (Eigen::Index i = 0; i < mixing.rows(); ++i)
     out.omega_radps[static_cast<std::size_t>(i)] =
         std::clamp(base(i) + rudder * yaw_column(i), limits.min_radps, limits.max_radps);
   out.allocated = Handling{throttle, scale * demand.aileron, rudder, scale * demand.elevator};

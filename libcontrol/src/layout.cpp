@@ -1,6 +1,7 @@
 #include "control/layout.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -8,22 +9,23 @@ namespace evtol::control {
 
 namespace {
 
-void require_positive(double value, const char* name) {
+void require_positive(const char* where, double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(std::string("coaxial_quad_layout: ") + name +
-                                " must be positive and finite");
+    throw std::invalid_argument(std::string(where) + ": " + name + " must be positive and finite");
 }
 
 }  // namespace
 
 Layout coaxial_quad_layout(const CoaxialLayoutParams& params) {
-  require_positive(params.half_length_x_m, "half_length_x_m");
-  require_positive(params.half_width_z_m, "half_width_z_m");
-  require_positive(params.coaxial_spacing_m, "coaxial_spacing_m");
+  constexpr const char* where = "coaxial_quad_layout";
+  require_positive(where, params.half_length_x_m, "half_length_x_m");
+  require_positive(where, params.half_width_z_m, "half_width_z_m");
+  require_positive(where, params.coaxial_spacing_m, "coaxial_spacing_m");
   if (!std::isfinite(params.mid_height_y_m))
     throw std::invalid_argument("coaxial_quad_layout: mid_height_y_m must be finite");
 
   Layout layout{};
+  layout.propellers.resize(kPropellerTable.size());
   for (std::size_t i = 0; i < kPropellerTable.size(); ++i) {
     const PropellerPlace& place = kPropellerTable[i];
     const double x = place.fore_aft == ForeAft::front ? params.half_length_x_m
@@ -38,22 +40,47 @@ Layout coaxial_quad_layout(const CoaxialLayoutParams& params) {
   return layout;
 }
 
+Layout ring_layout(const RingLayoutParams& params) {
+  constexpr const char* where = "ring_layout";
+  if (params.rotors < 4 || params.rotors % 2 != 0)
+    throw std::invalid_argument(std::string(where) + ": rotors must be an even number of at least 4, got " +
+                                std::to_string(params.rotors));
+  require_positive(where, params.radius_m, "radius_m");
+  if (!std::isfinite(params.height_m) || !std::isfinite(params.first_azimuth_deg))
+    throw std::invalid_argument(std::string(where) + ": height_m and first_azimuth_deg must be finite");
+  Layout layout{};
+  for (int k = 0; k < params.rotors; ++k) {
+    const double azimuth = (params.first_azimuth_deg + 360.0 * k / params.rotors) * std::numbers::pi / 180.0;
+    // Azimuth from +x towards +z; sin/cos of the axes' multiples leave ~1e-16 that the mixing snaps.
+    const Eigen::Vector3d at(params.radius_m * std::cos(azimuth), params.height_m, params.radius_m * std::sin(azimuth));
+    layout.propellers.push_back(Propeller{at, k % 2 == 0 ? Spin::clockwise : Spin::counter_clockwise});
+  }
+  validate_layout(layout);
+  return layout;
+}
+
 void validate_layout(const Layout& layout) {
+  if (layout.count() < 4)
+    throw std::invalid_argument("validate_layout: a layout needs at least 4 propellers, got " +
+                                std::to_string(layout.count()));
   int spin_balance = 0;
+  bool port = false, starboard = false, front = false, rear = false;
   for (std::size_t i = 0; i < layout.propellers.size(); ++i) {
     const Propeller& p = layout.propellers[i];
     const std::string name = "propeller " + std::to_string(i + 1);
     if (!p.position_m.allFinite())
       throw std::invalid_argument("validate_layout: " + name + " has a non-finite position");
-    // Table 4 needs a side (sign of z) and a front/rear (sign of x) for every rotor.
-    if (p.position_m.x() == 0.0)
-      throw std::invalid_argument("validate_layout: " + name +
-                                  " lies on the pitch axis (x = 0): front/rear undefined");
-    if (p.position_m.z() == 0.0)
-      throw std::invalid_argument("validate_layout: " + name +
-                                  " lies on the roll axis (z = 0): side undefined");
+    port = port || p.position_m.z() < 0.0;
+    starboard = starboard || p.position_m.z() > 0.0;
+    front = front || p.position_m.x() > 0.0;
+    rear = rear || p.position_m.x() < 0.0;
     spin_balance += p.spin == Spin::clockwise ? 1 : -1;
   }
+  // Roll and pitch both ways need rotors on both sides of each axis.
+  if (!(port && starboard))
+    throw std::invalid_argument("validate_layout: no rotor on one side of the roll axis (z < 0 and z > 0 needed)");
+  if (!(front && rear))
+    throw std::invalid_argument("validate_layout: no rotor on one side of the pitch axis (x > 0 and x < 0 needed)");
   if (spin_balance != 0)
     throw std::invalid_argument(
         "validate_layout: unequal numbers of clockwise and counter-clockwise rotors");

@@ -17,9 +17,8 @@ ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
   const int n = static_cast<int>(layout.propellers.size());
   const double omega0 = hover_speed(law, airframe.mass_kg, airframe.g, n);
 
-  PropellerSpeeds hover{};
-  hover.fill(omega0);
-  const Eigen::Matrix<double, 4, 8> e = wrench_effectiveness(layout, law, hover);
+  const PropellerSpeeds hover(static_cast<std::size_t>(n), omega0);
+  const Effectiveness e = wrench_effectiveness(layout, law, hover);
   const MixingTable m = mixing_table(layout);
   // Channel c's generalised force per rad/s of handling.
   const Eigen::Matrix4d per_channel = e * m;
@@ -35,7 +34,7 @@ ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,
   plants.pitch.gain = at(WrenchRow::pitch, Channel::elevator) / inertia(kPitchAxis);
   // A rudder rate du/dt spins each rotor up at du/dt times its mixing entry; the reaction of
   // that spin-up (n J du/dt for Table 4's mixing) acts on yaw at once.
-  PropellerSpeeds rudder_rate{};
+  PropellerSpeeds rudder_rate(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     rudder_rate[static_cast<std::size_t>(i)] = m(i, static_cast<int>(channel_index(Channel::rudder)));
   plants.yaw.feedthrough =

@@ -1,11 +1,25 @@
 #include "control/propeller_wrench.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include <Eigen/Geometry>
 
 namespace evtol::control {
 
+namespace {
+
+void require_one_per_rotor(const char* where, const Layout& layout, const PropellerSpeeds& speeds) {
+  if (speeds.size() != layout.propellers.size())
+    throw std::invalid_argument(std::string(where) + ": " + std::to_string(speeds.size()) + " speeds for " +
+                                std::to_string(layout.propellers.size()) + " propellers");
+}
+
+}  // namespace
+
 Wrench propeller_wrench(const Layout& layout, const PropellerLaw& law,
                         const PropellerSpeeds& omega_radps) {
+  require_one_per_rotor("propeller_wrench", layout, omega_radps);
   Wrench w;
   const Eigen::Vector3d up = Eigen::Vector3d::Unit(kYawAxis);
   for (std::size_t i = 0; i < layout.propellers.size(); ++i) {
@@ -20,16 +34,17 @@ Wrench propeller_wrench(const Layout& layout, const PropellerLaw& law,
 
 Eigen::Vector3d rotor_acceleration_torque(const Layout& layout, double rotor_inertia_kgm2,
                                           const PropellerSpeeds& omega_dot_radps2) {
+  require_one_per_rotor("rotor_acceleration_torque", layout, omega_dot_radps2);
   double yaw = 0.0;
   for (std::size_t i = 0; i < layout.propellers.size(); ++i)
     yaw += yaw_reaction_sign(layout.propellers[i].spin) * rotor_inertia_kgm2 * omega_dot_radps2[i];
   return yaw * Eigen::Vector3d::Unit(kYawAxis);
 }
 
-Eigen::Matrix<double, 4, 8> wrench_effectiveness(const Layout& layout, const PropellerLaw& law,
-                                                 const PropellerSpeeds& omega_radps) {
-  Eigen::Matrix<double, 4, 8> e;
-  for (int i = 0; i < 8; ++i) {
+Effectiveness wrench_effectiveness(const Layout& layout, const PropellerLaw& law, const PropellerSpeeds& omega_radps) {
+  require_one_per_rotor("wrench_effectiveness", layout, omega_radps);
+  Effectiveness e(4, layout.count());
+  for (int i = 0; i < layout.count(); ++i) {
     const Propeller& p = layout.propellers[static_cast<std::size_t>(i)];
     const double w = omega_radps[static_cast<std::size_t>(i)];
     const double kt = thrust_slope(law, w);

@@ -505,8 +505,8 @@ AircraftMassModel mass_model(const AircraftGeometry& g, double mass_kg) {
 
   evtol::control::Layout layout{};
   for (std::size_t i = 0; i < evtol::control::kPropellerTable.size(); ++i) {
-    layout.propellers[i] = evtol::control::Propeller{propeller_centre_m(g, static_cast<int>(i) + 1) - props.centroid,
-                                              evtol::control::kPropellerTable[i].spin};
+    layout.propellers.push_back(evtol::control::Propeller{propeller_centre_m(g, static_cast<int>(i) + 1) - props.centroid,
+                                                          evtol::control::kPropellerTable[i].spin});
   }
   evtol::control::validate_layout(layout);
 

@@ -19,9 +19,11 @@ constexpr std::array<evtol::control::Channel, 4> kChannels{evtol::control::Chann
 PreparedFlight prepare(const FlightCase& c) {
   validate(c.geometry);
   AircraftMassModel mass = mass_model(c.geometry, c.mass_kg);
+  // A ring of rotors replaces the four coaxial pairs as the propeller layout (model mode).
+  if (c.rotor_ring) mass.layout = evtol::control::ring_layout(*c.rotor_ring);
   Airframe airframe{mass.model, mass.layout, mass.rotor_inertia_kgm2, c.g};
   PreparedFlight p{std::move(mass), std::move(airframe), 0.0, {}, {}, {}, {}, {}};
-  p.hover_omega_radps = evtol::control::hover_speed(c.law, c.mass_kg, c.g);
+  p.hover_omega_radps = evtol::control::hover_speed(c.law, c.mass_kg, c.g, p.mass.layout.count());
   p.limits = evtol::control::SpeedLimits{c.min_speed_ratio * p.hover_omega_radps, c.max_speed_ratio * p.hover_omega_radps};
 
   const Eigen::Matrix3d& inertia = p.mass.model.inertia();

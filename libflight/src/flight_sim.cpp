@@ -30,13 +30,13 @@ void check_finite(const evtol::rigid::State& s, double t) {
 evtol::control::PropellerSpeeds RotorSpeeds::at(double tau) const {
   if (lag_s <= 0.0) return command;
   const double decay = std::exp(-tau / lag_s);
-  evtol::control::PropellerSpeeds w{};
+  evtol::control::PropellerSpeeds w(command.size());
   for (std::size_t i = 0; i < w.size(); ++i) w[i] = command[i] + (start[i] - command[i]) * decay;
   return w;
 }
 
 evtol::control::PropellerSpeeds RotorSpeeds::rate_at(double tau) const {
-  evtol::control::PropellerSpeeds r{};
+  evtol::control::PropellerSpeeds r(command.size());
   if (lag_s <= 0.0) return r;
   const double decay = std::exp(-tau / lag_s) / lag_s;
   for (std::size_t i = 0; i < r.size(); ++i) r[i] = (command[i] - start[i]) * decay;
@@ -44,7 +44,7 @@ evtol::control::PropellerSpeeds RotorSpeeds::rate_at(double tau) const {
 }
 
 evtol::control::PropellerSpeeds RotorSpeeds::turn(double tau) const {
-  evtol::control::PropellerSpeeds a{};
+  evtol::control::PropellerSpeeds a(command.size());
   // lag 0: the command all along; else command tau + (start - command) lag (1 - e^{-tau/lag}).
   const double approach = lag_s <= 0.0 ? 0.0 : lag_s * -std::expm1(-tau / lag_s);
   for (std::size_t i = 0; i < a.size(); ++i) a[i] = command[i] * tau + (start[i] - command[i]) * approach;
@@ -58,7 +58,7 @@ FlightStepper::FlightStepper(const Airframe& airframe, const FlightSettings& set
     throw std::invalid_argument("flight settings: the interval must be positive, the lag >= 0");
   }
   rotors_.lag_s = settings.motor_lag_s;
-  rotors_.start.fill(settings.controller.hover_omega_radps);
+  rotors_.start.assign(airframe.layout.propellers.size(), settings.controller.hover_omega_radps);
   rotors_.command = rotors_.start;
 }
 
@@ -81,7 +81,7 @@ const FlightSample& FlightStepper::sample(const AerodynamicModel& aero) {
   rotors_.command = out.allocation.omega_radps;
   if (rotors_.lag_s <= 0.0) {
     // An instant change of rotor speed is an angular impulse on the body: I dw = -dh.
-    evtol::control::PropellerSpeeds jump{};
+    evtol::control::PropellerSpeeds jump(rotors_.command.size());
     for (std::size_t i = 0; i < jump.size(); ++i) jump[i] = rotors_.command[i] - rotors_.start[i];
     const Eigen::Vector3d impulse = evtol::control::rotor_acceleration_torque(airframe_->layout, airframe_->rotor_inertia_kgm2, jump);
     state_.angular_velocity += airframe_->body.solve_inertia(impulse);

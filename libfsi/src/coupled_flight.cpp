@@ -73,7 +73,7 @@ template <class Speeds>
 evtol::control::PropellerSpeeds mean_square(const Speeds& at, double length) {
   const double g = 0.5 / std::sqrt(3.0);
   const evtol::control::PropellerSpeeds a = at((0.5 - g) * length), b = at((0.5 + g) * length);
-  evtol::control::PropellerSpeeds m{};
+  evtol::control::PropellerSpeeds m(a.size());
   for (std::size_t k = 0; k < m.size(); ++k) m[k] = 0.5 * (a[k] * a[k] + b[k] * b[k]);
   return m;
 }
@@ -121,8 +121,7 @@ double flow_dt(const flight::FlightCase& c, const flight::PreparedFlight& p, con
   // The disks' cells at the start pose: h = cube root of their mean volume.
   const Eigen::Matrix3Xd x = flow.nodes(domain_motions(layout, start_pose(layout)));
   const evtol::mgfv::StepGeometry g = evtol::mgfv::step_geometry(flow.grid().topology, x, x);
-  evtol::control::PropellerSpeeds unit{};
-  unit.fill(1.0);
+  const evtol::control::PropellerSpeeds unit(grid::kPropellers, 1.0);
   const evtol::mgfv::DiskSources d(disks_at(layout, start_pose(layout), unit, c.law, p.mass.layout, s), g.cell_centre,
                             g.volume_half);
   double volume = 0.0;
@@ -168,6 +167,10 @@ CoupledFlight::CoupledFlight(const flight::FlightCase& flight_case, const flight
                 : std::nullopt),
       part_(flight::scenario_schedule(flight_case), prepared.airframe, prepared.settings) {
   if (settings.sub_iterations < 1) throw std::invalid_argument("cfd.sub_iterations must be at least 1");
+  if (prepared.mass.layout.count() != static_cast<int>(grid::kPropellers)) {
+    throw std::invalid_argument(fmt::format("the coupled flight's grid has {} rotors; the layout has {}",
+                                            grid::kPropellers, prepared.mass.layout.count()));
+  }
   if (!(settings.relaxation > 0.0 && settings.relaxation <= 1.0)) {
     throw std::invalid_argument("cfd.relaxation must lie in (0, 1]");
   }
@@ -221,7 +224,7 @@ CoupledFlight::Block CoupledFlight::spinup_block(long step) const {
   const double tau0 = static_cast<double>(step) * flow_dt_s_, total = static_cast<double>(spinup_steps_) * flow_dt_s_;
   CoupledRow row;
   row.sample.t_s = tau0 - total;
-  row.sample.omega_radps.fill(ramp_omega(tau0));
+  row.sample.omega_radps.assign(grid::kPropellers, ramp_omega(tau0));
   row.sample.target_altitude_m = case_.target_altitude_m;
   const evtol::rigid::Wrench w = evtol::rigid::to_body(aero_.loads(row.sample.t_s, row.sample.state, row.sample.omega_radps),
                                          row.sample.state.orientation);
@@ -235,9 +238,7 @@ CoupledFlight::Block CoupledFlight::spinup_block(long step) const {
   }
   b.mean_omega_squared =
       mean_square([&](double tau) {
-        evtol::control::PropellerSpeeds w{};
-        w.fill(ramp_omega(tau0 + tau));
-        return w;
+        return evtol::control::PropellerSpeeds(grid::kPropellers, ramp_omega(tau0 + tau));
       }, flow_dt_s_);
   return b;
 }

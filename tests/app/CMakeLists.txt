@@ -164,6 +164,19 @@ evtol_cli_test("fly writes history, summary and figures" CODE 0 OUT ${_work}/fly
                FILES history.csv summary.json figures/altitude_yaw.png figures/handling.png figures/force_torque.png
                REGEX "time to target"
                ARGS fly --out ${_work}/fly)
+# A hexacopter in model mode: six rotor speeds in the history; the grids refuse the ring.
+evtol_cli_test("fly a hexacopter in model mode" CODE 0 OUT ${_work}/fly-hexa FILES history.csv summary.json
+               REGEX "time to target"
+               ARGS fly --no-figures --set aircraft.rotor_ring.rotors=6 --set aircraft.rotor_ring.radius_m=1.7
+                    --set aircraft.rotor_ring.first_azimuth_deg=0 --set flight.end_time_s=8 --out ${_work}/fly-hexa)
+add_test(NAME "cli: the hexacopter's history has six rotor speeds"
+         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-hexa/history.csv
+         "-DPATTERN=,omega6_radps,force_y_N" -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: the hexacopter's history has six rotor speeds" PROPERTIES LABELS unit DEPENDS "cli: fly a hexacopter in model mode")
+evtol_cli_test("fly --aero disk refuses a rotor ring" CODE 2 OUT ${_work}/fly-disk-ring
+               REGEX "aircraft\\.rotor_ring\\.rotors.*eight rotors.*model mode"
+               ARGS fly --aero disk --set aircraft.rotor_ring.rotors=4 --set aircraft.rotor_ring.radius_m=1.7
+                    --out ${_work}/fly-disk-ring)
 set(_takeoff ${PROJECT_SOURCE_DIR}/examples/takeoff_yaw)
 evtol_cli_test("fly both cases overlaid" CODE 0 OUT ${_work}/fly2
                FILES alt12/history.csv alt12/summary.json alt12to18/history.csv alt12to18/summary.json

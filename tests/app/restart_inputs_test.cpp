@@ -21,10 +21,15 @@ namespace fsi = evtol::fsi;
 
 namespace {
 
-app::CaseFile read_default(const std::vector<std::string>& overrides) {
+// Read as the grids' commands read it, or (`model_mode`) as model mode does, which alone takes a
+// rotor ring.
+app::CaseFile read_default(const std::vector<std::string>& overrides, bool model_mode = false) {
   app::CaseFile c = app::CaseFile::from_file(EVTOL_FLIGHT_CASE);
   c.apply_overrides(overrides);
-  (void)app::read_mesh_case(c);
+  if (model_mode)
+    (void)app::read_flight_case(c);
+  else
+    (void)app::read_mesh_case(c);
   return c;
 }
 
@@ -96,6 +101,10 @@ TEST_CASE("every registered key is read by the flight case's readers", "[cfd][re
     const app::CaseFile c = read_default(overrides);
     for (const auto& [key, value] : c.resolved()) read.insert(key);
   }
+  const app::CaseFile ring = read_default({"aircraft.rotor_ring.rotors=6", "aircraft.rotor_ring.radius_m=1.7",
+                                           "aircraft.rotor_ring.height_m=0.25", "aircraft.rotor_ring.first_azimuth_deg=0"},
+                                          true);
+  for (const auto& [key, value] : ring.resolved()) read.insert(key);
   for (const app::KeySpec& k : app::flight_case_keys()) {
     INFO(k.name);
     CHECK(read.count(k.name) == 1);

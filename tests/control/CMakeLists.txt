@@ -8,6 +8,7 @@ evtol_catch_test(control_tests
     test_linear_plants.cpp
     test_mixing_table.cpp
     test_propeller_law.cpp
+    test_ring_layouts.cpp
     test_step_response.cpp
     test_tuning.cpp
   LIBS evtol::control

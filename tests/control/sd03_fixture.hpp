@@ -31,9 +31,7 @@ inline evtol::control::AirframeLinearisation airframe(double rotor_inertia_kgm2 
 inline double hover_omega() { return evtol::control::hover_speed(law(), kMass_kg, kG); }
 
 inline evtol::control::PropellerSpeeds uniform_speeds(double omega) {
-  evtol::control::PropellerSpeeds w{};
-  w.fill(omega);
-  return w;
+  return evtol::control::PropellerSpeeds(8, omega);
 }
 
 }  // namespace sd03

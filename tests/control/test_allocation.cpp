@@ -11,7 +11,7 @@ using namespace evtol::control;
 
 namespace {
 
-using Speeds = std::array<double, 8>;
+using Speeds = std::vector<double>;
 
 const MixingTable& table() {
   static const MixingTable m = mixing_table(sd03::layout());
@@ -126,7 +126,7 @@ TEST_CASE("allocate: monotonic sweeps and speeds always within the limits", "[co
         }
         if (k > 0) CHECK(as_vector(a.allocated)(c) >= as_vector(previous.allocated)(c) - 1e-12);
         // allocated + unallocated = demand, and the speeds realise the allocated part.
-        const Eigen::Matrix<double, 8, 1> realised = m * as_vector(a.allocated);
+        const Eigen::VectorXd realised = m * as_vector(a.allocated);
         for (int i = 0; i < 8; ++i)
           CHECK(realised(i) == Approx(a.omega_radps[static_cast<std::size_t>(i)]).margin(1e-9));
         CHECK((as_vector(a.allocated) + as_vector(a.unallocated) - h).norm() <= 1e-12);
@@ -143,7 +143,7 @@ TEST_CASE("allocate: random demands stay within limits and realise the allocated
   for (int n = 0; n < 2000; ++n) {
     const Handling h{throttle(rng), diff(rng), diff(rng), diff(rng)};
     const Allocation a = allocate(table(), h, kLimits);
-    const Eigen::Matrix<double, 8, 1> realised = table() * as_vector(a.allocated);
+    const Eigen::VectorXd realised = table() * as_vector(a.allocated);
     for (int i = 0; i < 8; ++i) {
       const double w = a.omega_radps[static_cast<std::size_t>(i)];
       REQUIRE(w >= kLimits.min_radps);

@@ -118,7 +118,7 @@ TEST_CASE("closed loop on the propeller law: takeoff to 12 m, then yaw at pi rad
     const ControlOutput out =
         controller.update(t, RateMeasurement{climb, rates.x(), rates.y(), rates.z()});
     for (int j = 0; j < substeps; ++j) {
-      PropellerSpeeds w_dot{};
+      PropellerSpeeds w_dot(8);
       for (std::size_t i = 0; i < 8; ++i) {
         const double next = out.allocation.omega_radps[i] + (w[i] - out.allocation.omega_radps[i]) * decay;
         w_dot[i] = (next - w[i]) / h;

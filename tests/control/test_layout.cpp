@@ -1,4 +1,5 @@
 // The propeller numbering of docs/design.md as coaxial_quad_layout builds it.
+#include <cmath>
 #include <stdexcept>
 
 #include <catch2/catch.hpp>
@@ -38,10 +39,22 @@ TEST_CASE("coaxial_quad_layout and validate_layout refuse degenerate input", "[c
   CHECK_THROWS_AS(coaxial_quad_layout({1.0, -1.0, 0.0, 0.3}), std::invalid_argument);
   CHECK_THROWS_AS(coaxial_quad_layout({1.0, 1.0, 0.0, 0.0}), std::invalid_argument);
 
-  Layout on_axis = sd03::layout();
-  on_axis.propellers[2].position_m.z() = 0.0;
-  CHECK_THROWS_AS(validate_layout(on_axis), std::invalid_argument);
-  CHECK_THROWS_AS(mixing_table(on_axis), std::invalid_argument);
+  // Rotors on one side of the roll axis only: no roll to the other side.
+  Layout one_side = sd03::layout();
+  for (Propeller& p : one_side.propellers) p.position_m.z() = std::abs(p.position_m.z());
+  CHECK_THROWS_WITH(validate_layout(one_side), Catch::Contains("roll axis"));
+  CHECK_THROWS_AS(mixing_table(one_side), std::invalid_argument);
+  Layout no_front = sd03::layout();
+  for (Propeller& p : no_front.propellers) p.position_m.x() = -std::abs(p.position_m.x());
+  CHECK_THROWS_WITH(validate_layout(no_front), Catch::Contains("pitch axis"));
+
+  Layout nan_at = sd03::layout();
+  nan_at.propellers[2].position_m.z() = std::nan("");
+  CHECK_THROWS_WITH(validate_layout(nan_at), Catch::Contains("propeller 3"));
+
+  Layout two = sd03::layout();
+  two.propellers.resize(2);
+  CHECK_THROWS_WITH(validate_layout(two), Catch::Contains("at least 4"));
 
   Layout unbalanced = sd03::layout();
   unbalanced.propellers[0].spin = Spin::clockwise;

@@ -42,7 +42,7 @@ TEST_CASE("yaw feedthrough is the reaction of spinning the rotors up", "[control
   const double rotor_inertia = 0.6;
   const Layout l = sd03::layout();
   const MixingTable m = mixing_table(l);
-  PropellerSpeeds spin_up{};
+  PropellerSpeeds spin_up(8);
   for (int i = 0; i < 8; ++i) spin_up[static_cast<std::size_t>(i)] = m(i, 2) * 10.0;  // rudder 10 rad/s^2
   const Eigen::Vector3d torque = rotor_acceleration_torque(l, rotor_inertia, spin_up);
   CHECK(torque.x() == 0.0);

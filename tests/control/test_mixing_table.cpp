@@ -65,7 +65,7 @@ TEST_CASE("a positive value on each channel raises its own rate and drives no ot
 
   for (int c = 0; c < 4; ++c) {
     CAPTURE(c);
-    PropellerSpeeds up{}, down{};
+    PropellerSpeeds up(8), down(8);
     for (int i = 0; i < 8; ++i) {
       up[static_cast<std::size_t>(i)] = w0 + delta * m(i, c);
       down[static_cast<std::size_t>(i)] = w0 - delta * m(i, c);
@@ -128,7 +128,7 @@ TEST_CASE("pure throttle changes only thrust and pure rudder only yaw torque to 
   }
 
   SECTION("rudder") {
-    PropellerSpeeds w_plus{};
+    PropellerSpeeds w_plus(8);
     for (int i = 0; i < 8; ++i) w_plus[static_cast<std::size_t>(i)] = w0 + delta * m(i, 2);
     const Wrench w = propeller_wrench(l, law, w_plus);
     // Linear part: the yaw torque 8 K_A delta. The quadratic law also adds

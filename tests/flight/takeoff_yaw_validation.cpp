@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "case_file.hpp"
 #include "flight/flight_summary.hpp"
@@ -20,9 +21,10 @@ struct Flown {
   evtol::flight::FlightSummary summary;
 };
 
-Flown fly(const std::string& file) {
+Flown fly(const std::string& file, std::optional<evtol::control::RingLayoutParams> ring = {}) {
   evtol::app::CaseFile c = evtol::app::CaseFile::from_file(std::string(EVTOL_EXAMPLES_DIR) + "/takeoff_yaw/" + file);
   evtol::flight::FlightCase input = evtol::app::read_flight_case(c);
+  input.rotor_ring = ring;
   evtol::flight::PreparedFlight prepared = evtol::flight::prepare(input);
   Flown f{std::move(input), std::move(prepared), {}, {}};
   const evtol::flight::PropellerLawModel aero(f.prepared.mass.layout, f.input.law, f.input.drag);
@@ -83,4 +85,26 @@ TEST_CASE("the takeoff, climb and yaw of the paper in model mode", "[flight][val
     CHECK(mean == Approx(w0).epsilon(0.005));
     CHECK(s.hover_omega_radps == Approx(w0).epsilon(1e-12));
   }
+}
+
+// The same case with a quadrotor in X and a hexacopter for the four coaxial pairs, on the pairs'
+// circle (1.2 m fore-aft and sideways) at their mid height: the same controller, tuned on the
+// new layout's plants, and the mixing by its geometry (mixing.hpp) fly the same scenario.
+TEST_CASE("a quadrotor and a hexacopter fly the paper's takeoff, climb and yaw in model mode", "[flight][validation]") {
+  const int rotors = GENERATE(4, 6);
+  CAPTURE(rotors);
+  const Flown f = fly("alt12.toml", evtol::control::RingLayoutParams{rotors, std::hypot(1.2, 1.2), 0.25, rotors == 4 ? 45.0 : 0.0});
+  const auto& s = f.summary;
+  REQUIRE(f.prepared.mass.layout.count() == rotors);
+  REQUIRE(f.history.back().omega_radps.size() == static_cast<std::size_t>(rotors));
+  CHECK(s.hover_omega_radps == Approx(std::sqrt(f.input.mass_kg * f.input.g / (rotors * f.input.law.thrust_coeff))).epsilon(1e-12));
+  REQUIRE(s.time_to_target_s.has_value());
+  CHECK(s.altitude_overshoot_m < 0.3);
+  CHECK(std::abs(f.history.back().state.position.y() - f.input.target_altitude_m) < 0.01);
+  REQUIRE(s.climb_plateau_max_error_fraction.has_value());
+  CHECK(*s.climb_plateau_max_error_fraction <= 0.01);
+  CHECK(s.max_abs_roll_deg < 0.5);
+  CHECK(s.max_abs_pitch_deg < 0.5);
+  CHECK(s.final_yaw_rate_radps >= 0.98 * std::numbers::pi);
+  CHECK(s.max_yaw_rate_radps <= 1.02 * std::numbers::pi);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Control allocation: handling values -> eight propeller speeds within speed limits.
+// Control allocation: handling values -> propeller speeds (one per mixing row) within speed limits.
 // Priorities when the limits bind (docs/design.md): roll/pitch first, then thrust, then yaw.
 //   1. roll/pitch: if their speed spread exceeds the limit range they are scaled down together
 //      (direction kept);
@@ -9,7 +9,7 @@
 // thrust deficit does not; thrust and roll/pitch are never given up for yaw. What could not be
 // allocated is reported per channel, so a caller can see what saturated (as PX4 does).
 
-#include <array>
+#include <vector>
 
 #include "control/handling.hpp"
 #include "control/mixing.hpp"
@@ -29,7 +29,7 @@ inline constexpr double kDefaultMaxSpeedFraction = 1.6;
 SpeedLimits default_speed_limits(double hover_omega_radps);
 
 struct Allocation {
-  std::array<double, 8> omega_radps;  // index 0 = propeller 1, always within the limits
+  std::vector<double> omega_radps;  // one per mixing row, index 0 = propeller 1, always within the limits
   Handling allocated;                 // what the speeds realise, channel by channel
   Handling unallocated;               // demand - allocated
 };
@@ -42,9 +42,10 @@ struct HandlingRange {
   double min, max;
 };
 
-// What the speed limits leave to one channel alone at hover, with Table 4's +-1 mixing:
+// What the speed limits leave to one channel alone at hover, with a mixing whose largest entry
+// per channel is 1 (mixing_table's):
 // throttle as an increment around w0 (the PD output's range), [min - w0, max - w0]; a
-// differential channel raises half the rotors and lowers the other half, so it gets
+// differential channel raises some rotors and lowers others, the outermost by 1 each, so it gets
 // +-min(max - w0, w0 - min). Throws std::invalid_argument if w0 lies outside the limits.
 HandlingRange handling_range(Channel channel, double hover_omega_radps, const SpeedLimits& limits);
 

@@ -1,7 +1,7 @@
 #pragma once
 // The flight controller of the paper's Sec. 3.4: one discrete PD law per channel on the error
 // of its rate, run once per control interval; the handling values go through the Table 4
-// mixing and the speed limits to eight propeller speeds.
+// mixing (by the layout's geometry, mixing.hpp) and the speed limits to one speed per propeller.
 //   throttle = w0 + PD(climb speed),  aileron = PD(roll rate),
 //   rudder   = PD(yaw rate),          elevator = PD(pitch rate).
 // The paper's controller holds rates, not angles; no attitude loop is included here.

@@ -1,7 +1,9 @@
 #pragma once
-// Where the eight propellers sit and how they turn, in the body frame (conventions.hpp).
+// Where the propellers sit and how they turn, in the body frame (conventions.hpp): the paper's
+// eight in four coaxial pairs, or any flat ring of an even number of rotors (a quadrotor, a
+// hexacopter).
 
-#include <array>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -15,7 +17,8 @@ struct Propeller {
 };
 
 struct Layout {
-  std::array<Propeller, 8> propellers;  // index 0 = propeller 1
+  std::vector<Propeller> propellers;  // index 0 = propeller 1
+  [[nodiscard]] int count() const { return static_cast<int>(propellers.size()); }
 };
 
 // The SD-03-like arrangement: four coaxial pairs on the corners of a rectangle.
@@ -30,9 +33,25 @@ struct CoaxialLayoutParams {
 // Throws std::invalid_argument for non-positive or non-finite dimensions.
 Layout coaxial_quad_layout(const CoaxialLayoutParams& params);
 
-// Checks that a layout can be mixed with Table 4's scheme: every propeller off the roll and
-// pitch axes (so its front/rear and side are defined) and as many clockwise as
-// counter-clockwise rotors. Throws std::invalid_argument naming the offending propeller.
+// A flat multirotor: `rotors` rotors evenly spaced on a circle of radius_m about the vertical
+// axis through the centre of mass, height_m above it, the first at first_azimuth_deg from +x
+// towards +z, spins alternating from a clockwise first (so neighbours counter-rotate). A
+// quadrotor in X is {4, r, h, 45}; a hexacopter with a rotor straight ahead is {6, r, h, 0}.
+struct RingLayoutParams {
+  int rotors = 4;
+  double radius_m = 1.0;
+  double height_m = 0.0;
+  double first_azimuth_deg = 45.0;
+};
+
+// Throws std::invalid_argument for fewer than four or an odd number of rotors, a radius that
+// is not positive and finite, or a non-finite height or azimuth.
+Layout ring_layout(const RingLayoutParams& params);
+
+// Checks that a layout can be mixed (mixing.hpp): at least four propellers at finite positions,
+// rotors on both sides of the roll axis (z < 0 and z > 0) and of the pitch axis (x > 0 and
+// x < 0), and as many clockwise as counter-clockwise rotors. Throws std::invalid_argument naming
+// the offending propeller where there is one.
 void validate_layout(const Layout& layout);
 
 }  // namespace evtol::control

@@ -42,10 +42,11 @@ struct AirframeLinearisation {
   double rotor_inertia_kgm2 = 0.0;    // per rotor, about its own axis
 };
 
-// At the eight-propeller hover w0 = sqrt(m g / (8 A)), with K_T = 2 A w0, K_A = 2 B w0:
-//   climb  gain 8 K_T / m          (the throttle moves all eight rotors),
-//   roll   gain sum|z_i| K_T / Ixx, pitch gain sum|x_i| K_T / Izz (the layout's moment arms),
-//   yaw    gain 8 K_A / Iyy, feedthrough 8 J / Iyy.
+// At the hover of n propellers w0 = sqrt(m g / (n A)), with K_T = 2 A w0, K_A = 2 B w0 and the
+// mixing entries m_i of mixing.hpp (+-1 for the paper's eight):
+//   climb  gain n K_T / m          (the throttle moves all rotors),
+//   roll   gain sum(-z_i m_i) K_T / Ixx, pitch gain sum(x_i m_i) K_T / Izz (the moment arms),
+//   yaw    gain n K_A / Iyy, feedthrough n J / Iyy.
 // Computed as (effectiveness at hover) x (mixing column) / inertia, so the numbers follow the
 // layout rather than a formula. Throws std::invalid_argument for non-positive mass/inertia/g.
 ChannelPlants linear_plants(const Layout& layout, const PropellerLaw& law,

@@ -12,11 +12,17 @@ namespace evtol::control {
 
 // Row i = propeller i+1, columns in Channel order; omega = M * (throttle, aileron, rudder,
 // elevator).
-using MixingTable = Eigen::Matrix<double, 8, 4>;
+using MixingTable = Eigen::Matrix<double, Eigen::Dynamic, 4>;
 
-// throttle: +1 everywhere; aileron: +1 where thrust rolls positive (port, z < 0);
-// rudder: +1 where the reaction torque yaws positive (clockwise); elevator: +1 where thrust
-// pitches positive (front, x > 0). Validates the layout (validate_layout).
+// throttle: +1 everywhere; rudder: +1 where the reaction torque yaws positive (clockwise), -1
+// otherwise; aileron and elevator: the rotor's roll arm (-z) and pitch arm (x) over the largest
+// of the layout, so that a positive value rolls and pitches positive and the rotors farthest
+// out get +-1. Arms within kEqualArmTolerance of the largest count as equal to it and those
+// within it of zero as zero: a symmetric layout, the paper's eight included, gets Table 4's
+// exact +-1 (and a hexacopter's rotors on an axis a 0) whatever the round-off of its centre of
+// mass. Validates the layout (validate_layout).
+inline constexpr double kEqualArmTolerance = 1e-9;  // relative to the largest arm
+
 MixingTable mixing_table(const Layout& layout);
 
 }  // namespace evtol::control

@@ -1,10 +1,10 @@
 #pragma once
-// Force and torque that the eight propellers put on the body (body frame, about the centre of
+// Force and torque that the propellers put on the body (body frame, about the centre of
 // mass) under the propeller law: thrust A w^2 along +y at each rotor, its moment r x F, and
 // each rotor's reaction torque about y with the sign of its spin (conventions.hpp). Used by
 // the tests to check the mixing signs, and by the app's propeller-law aerodynamic model.
 
-#include <array>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -13,14 +13,15 @@
 
 namespace evtol::control {
 
-using PropellerSpeeds = std::array<double, 8>;  // rad/s, index 0 = propeller 1
+using PropellerSpeeds = std::vector<double>;  // rad/s, one per propeller, index 0 = propeller 1
 
 struct Wrench {
   Eigen::Vector3d force_N = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_Nm = Eigen::Vector3d::Zero();
 };
 
-// Steady wrench of the propeller law at the given speeds (w >= 0).
+// Steady wrench of the propeller law at the given speeds (w >= 0). The functions here throw
+// std::invalid_argument unless there is one speed per propeller.
 Wrench propeller_wrench(const Layout& layout, const PropellerLaw& law,
                         const PropellerSpeeds& omega_radps);
 
@@ -35,7 +36,7 @@ enum class WrenchRow { thrust = 0, roll = 1, yaw = 2, pitch = 3 };
 
 // d(thrust_y, torque_x, torque_y, torque_z)/d(w_i) at the speeds w: the Jacobian of
 // propeller_wrench's lifting components. Column i = propeller i+1.
-Eigen::Matrix<double, 4, 8> wrench_effectiveness(const Layout& layout, const PropellerLaw& law,
-                                                 const PropellerSpeeds& omega_radps);
+using Effectiveness = Eigen::Matrix<double, 4, Eigen::Dynamic>;
+Effectiveness wrench_effectiveness(const Layout& layout, const PropellerLaw& law, const PropellerSpeeds& omega_radps);
 
 }  // namespace evtol::control

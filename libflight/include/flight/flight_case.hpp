@@ -8,6 +8,7 @@
 
 #include "control/controller.hpp"
 #include "control/flight_targets.hpp"
+#include "control/layout.hpp"
 #include "control/linear_plants.hpp"
 #include "control/paper_gains.hpp"
 #include "control/propeller_law.hpp"
@@ -26,6 +27,10 @@ struct FlightCase {
   double mass_kg = 400.0;
   double g = 9.80665;
   double start_clearance_m = 2.8;  // ground to the aircraft's lowest point at altitude 0
+  // A flat ring of rotors (a quadrotor, a hexacopter) instead of the four coaxial pairs as the
+  // propeller layout; the body's surface and mass model stay the geometry's. The coupled CFD
+  // flight has a grid for the eight rotors only and refuses a ring.
+  std::optional<evtol::control::RingLayoutParams> rotor_ring;
   evtol::control::PropellerLaw law = evtol::control::default_propeller_law();
   double min_speed_ratio = 0.3;    // speed limits as fractions of the hover speed
   double max_speed_ratio = 1.6;

@@ -136,7 +136,7 @@ class CoupledFlight {
     // A flight block of one control interval: the rotors' speeds over it give the exact angle
     // inside it; otherwise (spin-up steps, blocks of whole intervals) only the ends are needed.
     std::optional<flight::RotorSpeeds> rotors;
-    evtol::control::PropellerSpeeds mean_omega_squared{};
+    evtol::control::PropellerSpeeds mean_omega_squared = evtol::control::PropellerSpeeds(grid::kPropellers, 0.0);
   };
 
   Block fly_block(FlightPart& part) const;

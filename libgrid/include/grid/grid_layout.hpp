@@ -29,6 +29,10 @@
 
 namespace evtol::grid {
 
+// The grid has the paper's eight rotors, four coaxial pairs (a layout with another count flies
+// in model mode only).
+inline constexpr std::size_t kPropellers = 8;
+
 struct SphereShape {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0.0;
@@ -79,12 +83,12 @@ struct GridLayout {
   SphereShape outer;  // cut by the ground y = 0
   CylinderShape middle;
   SphereShape body;
-  std::array<CylinderShape, 8> props{};  // index k holds propeller k + 1
+  std::array<CylinderShape, kPropellers> props{};  // index k holds propeller k + 1
   Placement placement;
 };
 
 // The eleven domains in a fixed order: outer, middle, body, prop1 .. prop8.
-inline constexpr int kDomainCount = 11;
+inline constexpr int kDomainCount = 3 + kPropellers;
 inline constexpr int kOuter = 0, kMiddle = 1, kBody = 2, kFirstProp = 3;
 [[nodiscard]] std::string domain_name(int domain);    // "outer", "middle", "body", "prop1" ...
 [[nodiscard]] int parent_of(int domain);              // -1 for the outer domain
