@@ -48,6 +48,7 @@ else()
 endif()
 
 # The four kernels, then what composes them into an aircraft (docs/design.md, "Libraries").
+add_subdirectory(libcommon)
 foreach(lib librigid libcontrol libmgfv libsliding libflight)
   add_subdirectory(${lib})
 endforeach()

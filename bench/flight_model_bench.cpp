@@ -9,14 +9,9 @@
 #include "case_file.hpp"
 #include "flight/flight_summary.hpp"
 #include "flight_case_reader.hpp"
+#include "common/clock.hpp"
 
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+using evtol::seconds_since;
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;

@@ -12,7 +12,7 @@ function(evtol_library short)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${target} PUBLIC cxx_std_20)
-  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE evtol::common ${ARG_PRIVATE_LIBS})
   evtol_warnings(${target})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/${short}
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

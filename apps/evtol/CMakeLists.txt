@@ -12,7 +12,7 @@ add_library(evtol_app_core STATIC case_file.cpp case_keys.cpp output_dir.cpp jso
   grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp flow_output.cpp flow_case.cpp flow_tree_case.cpp
   restart_inputs.cpp flight_flow_series.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evtol_app_core PUBLIC evtol::flight evtol::grid evtol::fsi evtol::io evtol::mgfv evtol::sliding
+target_link_libraries(evtol_app_core PUBLIC evtol::common evtol::flight evtol::grid evtol::fsi evtol::io evtol::mgfv evtol::sliding
   tomlplusplus::tomlplusplus fmt::fmt
   PRIVATE spdlog::spdlog VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)

@@ -37,6 +37,7 @@
 #include "mgfv/renumbering.hpp"
 #include "mgfv/topology.hpp"
 #include "output_dir.hpp"
+#include "common/clock.hpp"
 
 namespace evtol::app {
 namespace {
@@ -261,9 +262,7 @@ std::string placed(const evtol::mgfv::FlowError& e, const flow::FlowGrid& grid) 
 class Progress {
  public:
   Progress() : tty_(::isatty(::fileno(stderr)) != 0), start_(std::chrono::steady_clock::now()) {}
-  [[nodiscard]] double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  [[nodiscard]] double elapsed() const { return seconds_since(start_); }
   void show(int step, int steps, double t, double end) {
     const double wall = elapsed();
     if (!tty_ || wall < 2.0) return;

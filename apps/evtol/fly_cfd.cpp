@@ -32,13 +32,11 @@
 #include "grid/aircraft_grid.hpp"
 #include "grid/grid_presets.hpp"
 #include "mgfv/flow_error.hpp"
+#include "common/clock.hpp"
 
 namespace evtol::app {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::filesystem::path grid_folder(const std::filesystem::path& given) {
   return std::filesystem::exists(given / "grid" / "outer.msh") ? given / "grid" : given;

@@ -4,23 +4,19 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include "common/checks.hpp"
 
 namespace evtol::control {
 
 namespace {
 
-void require_positive(const char* where, double value, const char* name) {
-  if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(std::string(where) + ": " + name + " must be positive and finite");
-}
-
 }  // namespace
 
 Layout coaxial_quad_layout(const CoaxialLayoutParams& params) {
   constexpr const char* where = "coaxial_quad_layout";
-  require_positive(where, params.half_length_x_m, "half_length_x_m");
-  require_positive(where, params.half_width_z_m, "half_width_z_m");
-  require_positive(where, params.coaxial_spacing_m, "coaxial_spacing_m");
+  evtol::require_positive(params.half_length_x_m, std::string(where) + ": half_length_x_m");
+  evtol::require_positive(params.half_width_z_m, std::string(where) + ": half_width_z_m");
+  evtol::require_positive(params.coaxial_spacing_m, std::string(where) + ": coaxial_spacing_m");
   if (!std::isfinite(params.mid_height_y_m))
     throw std::invalid_argument("coaxial_quad_layout: mid_height_y_m must be finite");
 
@@ -45,7 +41,7 @@ Layout ring_layout(const RingLayoutParams& params) {
   if (params.rotors < 4 || params.rotors % 2 != 0)
     throw std::invalid_argument(std::string(where) + ": rotors must be an even number of at least 4, got " +
                                 std::to_string(params.rotors));
-  require_positive(where, params.radius_m, "radius_m");
+  evtol::require_positive(params.radius_m, std::string(where) + ": radius_m");
   if (!std::isfinite(params.height_m) || !std::isfinite(params.first_azimuth_deg))
     throw std::invalid_argument(std::string(where) + ": height_m and first_azimuth_deg must be finite");
   Layout layout{};

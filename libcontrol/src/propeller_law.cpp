@@ -2,22 +2,18 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "common/checks.hpp"
 
 namespace evtol::control {
 
 namespace {
 
-void require_positive(double value, const char* what) {
-  if (!(std::isfinite(value) && value > 0.0))
-    throw std::invalid_argument(what);
-}
-
 }  // namespace
 
 double hover_speed(const PropellerLaw& law, double mass_kg, double g, int n_props) {
-  require_positive(law.thrust_coeff, "hover_speed: thrust_coeff must be positive");
-  require_positive(mass_kg, "hover_speed: mass must be positive");
-  require_positive(g, "hover_speed: g must be positive");
+  evtol::require_positive(law.thrust_coeff, "hover_speed: thrust_coeff");
+  evtol::require_positive(mass_kg, "hover_speed: mass_kg");
+  evtol::require_positive(g, "hover_speed: g");
   if (n_props <= 0) throw std::invalid_argument("hover_speed: n_props must be positive");
   return std::sqrt(mass_kg * g / (n_props * law.thrust_coeff));
 }

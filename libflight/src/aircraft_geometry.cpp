@@ -13,6 +13,7 @@
 #include "control/conventions.hpp"
 #include "rigid/mass_properties.hpp"
 #include "rigid/surface_shapes.hpp"
+#include "common/checks.hpp"
 
 namespace evtol::flight {
 namespace {
@@ -24,10 +25,6 @@ constexpr double kMaxThicknessRatio = 0.4;
 
 [[noreturn]] void fail(const std::string& parameters, const std::string& reason) {
   throw GeometryError("aircraft geometry: " + parameters + ": " + reason);
-}
-
-void require_positive(const char* name, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) fail(name, text("must be finite and positive, got ", value));
 }
 
 void require_finite(const char* name, double value) {
@@ -344,16 +341,16 @@ double lowest_point_y_m(const AircraftGeometry& g) {
 void validate(const AircraftGeometry& g) {
   const FuselageParams& f = g.fuselage;
   const RotorParams& r = g.rotor;
-  require_positive("fuselage.semi_axes_m.x", f.semi_axes_m.x());
-  require_positive("fuselage.semi_axes_m.y", f.semi_axes_m.y());
-  require_positive("fuselage.semi_axes_m.z", f.semi_axes_m.z());
+  evtol::require_positive<GeometryError>(f.semi_axes_m.x(), "aircraft geometry: fuselage.semi_axes_m.x");
+  evtol::require_positive<GeometryError>(f.semi_axes_m.y(), "aircraft geometry: fuselage.semi_axes_m.y");
+  evtol::require_positive<GeometryError>(f.semi_axes_m.z(), "aircraft geometry: fuselage.semi_axes_m.z");
   require_finite("fuselage.centre_y_m", f.centre_y_m);
-  require_positive("arms.radius_m", g.arms.radius_m);
+  evtol::require_positive<GeometryError>(g.arms.radius_m, "aircraft geometry: arms.radius_m");
   require_finite("arms.centre_y_m", g.arms.centre_y_m);
   if (r.blades < 2) fail("rotor.blades", text("must be at least 2, got ", r.blades));
-  require_positive("rotor.radius_m", r.radius_m);
-  require_positive("rotor.chord_m", r.chord_m);
-  require_positive("rotor.hub_radius_m", r.hub_radius_m);
+  evtol::require_positive<GeometryError>(r.radius_m, "aircraft geometry: rotor.radius_m");
+  evtol::require_positive<GeometryError>(r.chord_m, "aircraft geometry: rotor.chord_m");
+  evtol::require_positive<GeometryError>(r.hub_radius_m, "aircraft geometry: rotor.hub_radius_m");
   // A massless blade is allowed: it leaves out the rotors' own inertia.
   if (!std::isfinite(r.blade_mass_kg) || r.blade_mass_kg < 0.0) {
     fail("rotor.blade_mass_kg", text("must be finite and non-negative, got ", r.blade_mass_kg));
@@ -365,15 +362,15 @@ void validate(const AircraftGeometry& g) {
   if (!(r.thickness_ratio >= kMinThicknessRatio && r.thickness_ratio <= kMaxThicknessRatio)) {
     fail("rotor.thickness_ratio", text("must lie in [0.01, 0.4], got ", r.thickness_ratio));
   }
-  require_positive("pair_half_x_m", g.pair_half_x_m);
-  require_positive("pair_half_z_m", g.pair_half_z_m);
+  evtol::require_positive<GeometryError>(g.pair_half_x_m, "aircraft geometry: pair_half_x_m");
+  evtol::require_positive<GeometryError>(g.pair_half_z_m, "aircraft geometry: pair_half_z_m");
   require_finite("pair_mid_y_m", g.pair_mid_y_m);
-  require_positive("coaxial_spacing_m", g.coaxial_spacing_m);
-  require_positive("propeller_cylinder_radius_m", g.propeller_cylinder_radius_m);
-  require_positive("propeller_cylinder_height_m", g.propeller_cylinder_height_m);
-  require_positive("envelope_m.x", g.envelope_m.x());
-  require_positive("envelope_m.y", g.envelope_m.y());
-  require_positive("envelope_m.z", g.envelope_m.z());
+  evtol::require_positive<GeometryError>(g.coaxial_spacing_m, "aircraft geometry: coaxial_spacing_m");
+  evtol::require_positive<GeometryError>(g.propeller_cylinder_radius_m, "aircraft geometry: propeller_cylinder_radius_m");
+  evtol::require_positive<GeometryError>(g.propeller_cylinder_height_m, "aircraft geometry: propeller_cylinder_height_m");
+  evtol::require_positive<GeometryError>(g.envelope_m.x(), "aircraft geometry: envelope_m.x");
+  evtol::require_positive<GeometryError>(g.envelope_m.y(), "aircraft geometry: envelope_m.y");
+  evtol::require_positive<GeometryError>(g.envelope_m.z(), "aircraft geometry: envelope_m.z");
   if (g.resolution < 0 || g.resolution > kMaxResolution) {
     fail("resolution", text("must lie in 0..", kMaxResolution, ", got ", g.resolution));
   }

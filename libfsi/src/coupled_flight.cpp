@@ -11,13 +11,11 @@
 #include "fsi/spinup_ramp.hpp"
 #include "control/conventions.hpp"
 #include "mgfv/step_geometry.hpp"
+#include "common/clock.hpp"
 
 namespace evtol::fsi {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // The boundary conditions of the aircraft grid: the ground and the far field (still air) of the
 // outer domain, every other tag that is not an interface a slip wall of the aircraft.

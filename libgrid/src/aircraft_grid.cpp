@@ -17,6 +17,7 @@
 #include "grid/blade_geometry.hpp"
 #include "grid/gmsh_cad.hpp"
 #include "grid/mesh_size.hpp"
+#include "common/clock.hpp"
 
 namespace evtol::grid {
 namespace {
@@ -25,9 +26,6 @@ namespace occ = gmsh::model::occ;
 using cad::DimTags;
 using cad::gmsh_step;
 using cad::on_cylinder;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 using flight::text;
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "flight/message_text.hpp"
+#include "common/clock.hpp"
 
 namespace evtol::grid::cad {
 
@@ -164,8 +165,7 @@ void generate_mesh(const BoundingDomains& domains_of, const DomainSize& size, do
   });
   say("meshing the surfaces");
   gmsh::model::mesh::generate(2);
-  say(text("meshing the volumes (surfaces took ",
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), " s)"));
+  say(text("meshing the volumes (surfaces took ", seconds_since(t0), " s)"));
   gmsh::model::mesh::generate(3);
 }
 

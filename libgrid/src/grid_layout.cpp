@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include "common/checks.hpp"
 
 namespace evtol::grid {
 namespace {
@@ -18,10 +19,6 @@ std::string text(const Parts&... parts) {
 
 [[noreturn]] void fail(const std::string& parameters, const std::string& reason) {
   throw GeometryError("grid: " + parameters + ": " + reason);
-}
-
-void require_positive(const char* name, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) fail(name, text("must be finite and positive, got ", value));
 }
 
 // The farthest distance from p of the fuselage ellipsoid (sampled finely: the sample misses the
@@ -78,15 +75,15 @@ CylinderShape pair_hub(const GridLayout& layout, int k) {
 GridLayout make_grid_layout(const flight::AircraftGeometry& geometry, double centre_of_mass_y,
                             double start_clearance_m, const GridParams& p, const ClimbLimits& limits) {
   flight::validate(geometry);
-  require_positive("grid.length_scale_m", p.length_scale_m);
-  require_positive("grid.outer_radius_L", p.outer_radius_L);
-  require_positive("grid.middle_radius_L", p.middle_radius_L);
-  require_positive("grid.middle_length_L", p.middle_length_L);
-  require_positive("grid.body_radius_L", p.body_radius_L);
-  require_positive("grid.middle_offset_m", p.middle_offset_m);
-  require_positive("grid.required_climb_m", p.required_climb_m);
-  require_positive("grid.min_gap_m", p.min_gap_m);
-  require_positive("grid.min_ground_gap_m", p.min_ground_gap_m);
+  evtol::require_positive<GeometryError>(p.length_scale_m, "grid: grid.length_scale_m");
+  evtol::require_positive<GeometryError>(p.outer_radius_L, "grid: grid.outer_radius_L");
+  evtol::require_positive<GeometryError>(p.middle_radius_L, "grid: grid.middle_radius_L");
+  evtol::require_positive<GeometryError>(p.middle_length_L, "grid: grid.middle_length_L");
+  evtol::require_positive<GeometryError>(p.body_radius_L, "grid: grid.body_radius_L");
+  evtol::require_positive<GeometryError>(p.middle_offset_m, "grid: grid.middle_offset_m");
+  evtol::require_positive<GeometryError>(p.required_climb_m, "grid: grid.required_climb_m");
+  evtol::require_positive<GeometryError>(p.min_gap_m, "grid: grid.min_gap_m");
+  evtol::require_positive<GeometryError>(p.min_ground_gap_m, "grid: grid.min_ground_gap_m");
   if (!std::isfinite(p.middle_axis_height_m)) fail("grid.middle_axis_height_m", "must be finite");
   if (!std::isfinite(start_clearance_m) || start_clearance_m < 0.0) {
     fail("aircraft.start_clearance_m", text("must be finite and non-negative, got ", start_clearance_m));

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
+#include "common/checks.hpp"
 
 namespace evtol::mgfv {
 namespace {
@@ -42,12 +43,6 @@ std::string_view kind_name(StarKind kind) {
 
 bool has_edges(StarKind kind) { return kind != StarKind::sphere; }
 
-void require_positive(double value, std::string_view what, std::string_view context) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    fail(fmt::format("{}: the {} must be positive and finite, got {}", context, what, value));
-  }
-}
-
 void validate_shape(const StarShape& s, std::string_view context) {
   if (!s.centre.allFinite()) fail(fmt::format("{}: the {}'s centre {} is not finite", context, kind_name(s.kind), vec(s.centre)));
   const double defect = (s.axes.transpose() * s.axes - Matrix3d::Identity()).cwiseAbs().maxCoeff();
@@ -56,12 +51,12 @@ void validate_shape(const StarShape& s, std::string_view context) {
   }
   switch (s.kind) {
     case StarKind::box:
-      for (int a = 0; a < 3; ++a) require_positive(s.half_extents[a], fmt::format("box's half extent {}", a), context);
+      for (int a = 0; a < 3; ++a) evtol::require_positive(s.half_extents[a], fmt::format("{}: the box's half extent {}", context, a));
       break;
-    case StarKind::sphere: require_positive(s.radius, "sphere's radius", context); break;
+    case StarKind::sphere: evtol::require_positive(s.radius, fmt::format("{}: the {}", context, "sphere's radius")); break;
     case StarKind::cylinder:
-      require_positive(s.radius, "cylinder's radius", context);
-      require_positive(s.half_height, "cylinder's half height", context);
+      evtol::require_positive(s.radius, fmt::format("{}: the {}", context, "cylinder's radius"));
+      evtol::require_positive(s.half_height, fmt::format("{}: the {}", context, "cylinder's half height"));
       break;
   }
 }
@@ -74,7 +69,7 @@ void validate_grid(const StarGrid& g, std::string_view context) {
     }
   }
   if (g.layers < 1) fail(fmt::format("{}: at least one layer, got {}", context, g.layers));
-  require_positive(g.growth, "layer growth ratio", context);
+  evtol::require_positive(g.growth, fmt::format("{}: the {}", context, "layer growth ratio"));
 }
 
 void validate_tag(std::string_view name, std::string_view context) {

@@ -8,17 +8,10 @@
 #include <stdexcept>
 #include <utility>
 #include <vector>
+#include "common/checks.hpp"
 
 namespace evtol::rigid {
 namespace {
-
-void require_positive(const char* who, const char* what, double value) {
-  if (!std::isfinite(value) || !(value > 0.0)) {
-    std::ostringstream out;
-    out << "evtol::rigid::" << who << ": " << what << " must be finite and positive, got " << value;
-    throw std::invalid_argument(out.str());
-  }
-}
 
 Surface from_lists(const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles) {
   Surface s;
@@ -36,7 +29,7 @@ Surface from_lists(const std::vector<Eigen::Vector3d>& vertices, const std::vect
 }  // namespace
 
 Surface box(const Eigen::Vector3d& size) {
-  for (int k = 0; k < 3; ++k) require_positive("box", "each edge length", size[k]);
+  for (int k = 0; k < 3; ++k) evtol::require_positive(size[k], "evtol::rigid::box: each edge length");
   // Vertex i = ix + 2 iy + 4 iz at (±a/2, ±b/2, ±c/2).
   std::vector<Eigen::Vector3d> v;
   for (int i = 0; i < 8; ++i) {
@@ -54,7 +47,7 @@ Surface box(const Eigen::Vector3d& size) {
 }
 
 Surface icosphere(double radius, int subdivisions) {
-  require_positive("icosphere", "radius", radius);
+  evtol::require_positive(radius, "evtol::rigid::icosphere: radius");
   if (subdivisions < 0 || subdivisions > 8) {
     std::ostringstream out;
     out << "evtol::rigid::icosphere: subdivisions must be in [0, 8], got " << subdivisions;
@@ -105,8 +98,8 @@ Surface icosphere(double radius, int subdivisions) {
 }
 
 Surface cylinder(double radius, double length, int segments) {
-  require_positive("cylinder", "radius", radius);
-  require_positive("cylinder", "length", length);
+  evtol::require_positive(radius, "evtol::rigid::cylinder: radius");
+  evtol::require_positive(length, "evtol::rigid::cylinder: length");
   if (segments < 3) {
     std::ostringstream out;
     out << "evtol::rigid::cylinder: segments must be at least 3, got " << segments;

@@ -4,13 +4,10 @@
 #include <exception>
 
 #include <fmt/format.h>
+#include "common/clock.hpp"
 
 namespace evtol::sliding {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::vector<evtol::mgfv::BoundaryCondition> composite_conditions(const DomainTree& tree, const CompositeGrid& grid,
                                                           const TreeConditions& conditions) {

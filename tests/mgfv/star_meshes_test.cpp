@@ -324,16 +324,16 @@ TEST_CASE("star meshes: errors are named", "[mgfv][mesh][star]") {
              Contains("which is not strictly inside the inner sphere"));
 
   // sizes and counts
-  CHECK_THAT(message_of([] { (void)evtol::mgfv::star_sphere(Vector3d::Zero(), 0.0); }), Contains("radius must be positive"));
+  CHECK_THAT(message_of([] { (void)evtol::mgfv::star_sphere(Vector3d::Zero(), 0.0); }), Contains("radius must be finite and positive"));
   CHECK_THAT(message_of([] { (void)evtol::mgfv::star_box(Vector3d::Zero(), Vector3d(1, -1, 1)); }),
-             Contains("half extent 1 must be positive"));
+             Contains("half extent 1 must be finite and positive"));
   CHECK_THAT(message_of([] { (void)evtol::mgfv::star_cylinder(Vector3d::Zero(), Vector3d::UnitZ(), 1.0, 0.0); }),
-             Contains("half height must be positive"));
+             Contains("half height must be finite and positive"));
   CHECK_THAT(message_of([] { (void)evtol::mgfv::star_cylinder(Vector3d::Zero(), Vector3d::Zero(), 1.0, 1.0); }),
              Contains("has no direction"));
   auto bad = sphere;
   bad.radius = -1.0;
-  CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(bad, grid, "s"); }), Contains("radius must be positive"));
+  CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(bad, grid, "s"); }), Contains("radius must be finite and positive"));
   bad = sphere;
   bad.axes(0, 1) = 0.1;
   CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(bad, grid, "s"); }), Contains("not orthonormal"));
@@ -342,7 +342,7 @@ TEST_CASE("star meshes: errors are named", "[mgfv][mesh][star]") {
   CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(sphere, {{4, 4, 4}, 0, 1.0}, "s"); }),
              Contains("at least one layer"));
   CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(sphere, {{4, 4, 4}, 2, 0.0}, "s"); }),
-             Contains("growth ratio must be positive"));
+             Contains("growth ratio must be finite and positive"));
   CHECK_THAT(message_of([&] { (void)evtol::mgfv::star_ball(sphere, grid, ""); }), Contains("tag name is empty"));
 
   // mismatched edge frames
