@@ -69,8 +69,8 @@ void write_steps_csv(const std::filesystem::path& path, const std::vector<RunSum
 }
 
 void write_figure(const std::filesystem::path& path, const std::vector<RunSummary>& runs) {
-  Panel thrust{"Blade thrust: the fit A w^2 uses the mean of the last revolutions", "revolutions", "thrust / w^2 [N s^2]", {}};
-  Panel torque{"Blade torque (against the rotation)", "revolutions", "torque / w^2 [N m s^2]", {}};
+  Panel thrust{"Blade thrust: the fit A w^2 uses the mean of the last revolutions", "rotor angle [rev]", "thrust / w^2 [N s^2]", {}};
+  Panel torque{"Blade torque (against the rotation)", "rotor angle [rev]", "torque / w^2 [N m s^2]", {}};
   for (const RunSummary& run : runs) {
     const fsi::SpeedResult& r = run.result;
     Series t{fmt::format("{:.0f} rad/s", r.omega_radps), {}, {}, false}, q = t;
