@@ -39,8 +39,8 @@ if(EVTOL_BUILD_APPS)
   find_package(MPI REQUIRED COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel ChartsCore ViewsContext2D RenderingContext2D
-    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType IOImage InteractionStyle
-    IOXML IOLegacy FiltersCore)
+    RenderingContextOpenGL2 RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage
+    InteractionStyle IOXML IOLegacy FiltersCore)
 else()
   find_package(Gmsh QUIET)
   find_package(MPI QUIET COMPONENTS C)

@@ -27,6 +27,7 @@ add_executable(evtol_app
   fly_command.cpp
   fly_cfd.cpp
   flow_picture.cpp
+  picture_annotations.cpp
   case_layout.cpp
   flow_command.cpp
   flow_tree_grid.cpp

@@ -1,6 +1,9 @@
 #include "flow_picture.hpp"
 
+#include <array>
 #include <cmath>
+
+#include <fmt/format.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -26,6 +29,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include "figure.hpp"
+#include "picture_annotations.hpp"
 
 namespace evtol::app {
 namespace {
@@ -68,8 +72,10 @@ vtkSmartPointer<vtkPolyData> wall_polydata(const std::vector<grid::TaggedTriangl
   return data;
 }
 
+// `flat`: drawn in its colour unshaded (the ground: the headlight from aside would darken it to
+// a brown that matches neither its legend swatch nor the walls' grey).
 void add_polydata(vtkRenderer* r, vtkPolyData* data, const double colour[3], double opacity, bool scalars,
-                  vtkLookupTable* lut = nullptr, double lo = 0.0, double hi = 1.0) {
+                  vtkLookupTable* lut = nullptr, double lo = 0.0, double hi = 1.0, bool flat = false) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data);
   if (scalars) {
@@ -84,6 +90,10 @@ void add_polydata(vtkRenderer* r, vtkPolyData* data, const double colour[3], dou
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
   actor->GetProperty()->SetOpacity(opacity);
+  if (flat) {
+    actor->GetProperty()->SetAmbient(1.0);
+    actor->GetProperty()->SetDiffuse(0.0);
+  }
   r->AddActor(actor);
 }
 
@@ -96,21 +106,42 @@ void add_title(vtkRenderer* r, const std::string& text) {
   r->AddActor2D(label);
 }
 
-void render(vtkRenderer* r, const Eigen::Vector3d& focus, const Eigen::Vector3d& from, const std::filesystem::path& path,
-            const char* what) {
-  vtkNew<vtkRenderWindow> window;
+// An off-screen window of the pictures' size in which `r` looks from `from` at `focus`, y up.
+// The camera is set before anything is drawn because the length scale and the triad read it.
+vtkSmartPointer<vtkRenderWindow> framed(vtkRenderer* r, const Eigen::Vector3d& focus, const Eigen::Vector3d& from) {
+  vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
   window->SetSize(1600, 1000);
   window->SetMultiSamples(0);
   r->SetBackground(1.0, 1.0, 1.0);
+  window->AddRenderer(r);
   vtkCamera* camera = r->GetActiveCamera();
   camera->SetFocalPoint(focus.data());
   camera->SetPosition(from.data());
   camera->SetViewUp(0.0, 1.0, 0.0);
+  return window;
+}
+
+// What every flow picture has: its title, the x-y-z triad and a length scale true at `scale_at`.
+void annotate(vtkRenderWindow* window, vtkRenderer* r, const FlowPictureView& view, const Eigen::Vector3d& scale_at,
+              const std::string& scale_where) {
+  add_title(r, view.title);
+  add_orientation_triad(window, r);
+  add_length_scale(r, scale_at, scale_where);
+}
+
+void render(vtkRenderWindow* window, vtkRenderer* r, const std::filesystem::path& path, const char* what) {
   r->ResetCameraClippingRange();
-  window->AddRenderer(r);
   window->Render();
   save_window_png(window, path, what);
+}
+
+// A colour as it shows at `opacity` over the white background: what a legend's swatch of a
+// translucent surface should look like.
+std::array<double, 3> over_white(const double colour[3], double opacity) {
+  std::array<double, 3> seen{};
+  for (std::size_t i = 0; i < 3; ++i) seen[i] = opacity * colour[i] + (1.0 - opacity);
+  return seen;
 }
 
 }  // namespace
@@ -125,7 +156,8 @@ void write_isosurface_png(vtkUnstructuredGrid* flow, const std::vector<grid::Tag
   contour->Update();
   vtkNew<vtkRenderer> r;
   const double blue[3] = {0.25, 0.55, 0.95}, grey[3] = {0.55, 0.55, 0.6}, ground[3] = {0.85, 0.8, 0.7};
-  add_polydata(r, contour->GetOutput(), blue, 0.55, false);
+  const double iso_opacity = 0.55;
+  add_polydata(r, contour->GetOutput(), blue, iso_opacity, false);
   add_polydata(r, wall_polydata(walls), grey, 1.0, false);
   // The ground under the aircraft, 30 m square.
   vtkNew<vtkPlaneSource> plane;
@@ -134,11 +166,16 @@ void write_isosurface_png(vtkUnstructuredGrid* flow, const std::vector<grid::Tag
   plane->SetPoint1(c.x() + 15.0, 0.0, c.z() - 15.0);
   plane->SetPoint2(c.x() - 15.0, 0.0, c.z() + 15.0);
   plane->Update();
-  add_polydata(r, plane->GetOutput(), ground, 1.0, false);
-  add_title(r, view.title);
+  add_polydata(r, plane->GetOutput(), ground, 1.0, false, nullptr, 0.0, 1.0, true);
   const Eigen::Vector3d focus(c.x(), 0.5 * c.y(), c.z());
-  render(r, focus, focus + 3.5 * view.aircraft_size_m * Eigen::Vector3d(1.0, 0.7, -1.2).normalized(), path,
-         "isosurface picture");
+  const vtkSmartPointer<vtkRenderWindow> window =
+      framed(r, focus, focus + 3.5 * view.aircraft_size_m * Eigen::Vector3d(1.0, 0.7, -1.2).normalized());
+  // The view looks down at the aircraft from aside, so the scale holds at the aircraft's depth.
+  annotate(window, r, view, c, "at the aircraft");
+  add_legend(r, {{fmt::format("|u| = {:g} m/s", view.speed_mps), over_white(blue, iso_opacity)},
+                 {"aircraft walls", {grey[0], grey[1], grey[2]}},
+                 {"ground", {ground[0], ground[1], ground[2]}}});
+  render(window, r, path, "isosurface picture");
 }
 
 void write_pair_slice_png(vtkUnstructuredGrid* flow, const std::vector<grid::TaggedTriangles>& walls,
@@ -153,17 +190,22 @@ void write_pair_slice_png(vtkUnstructuredGrid* flow, const std::vector<grid::Tag
   cutter->Update();
   vtkNew<vtkLookupTable> lut;
   lut->SetHueRange(0.667, 0.0);
+  lut->SetTableRange(0.0, view.slice_max_speed_mps);  // the colour bar reads its range here
   lut->Build();
   vtkNew<vtkRenderer> r;
   const double none[3] = {1.0, 1.0, 1.0}, grey[3] = {0.3, 0.3, 0.35};
   add_polydata(r, cutter->GetOutput(), none, 1.0, true, lut, 0.0, view.slice_max_speed_mps);
   add_polydata(r, wall_polydata(walls), grey, 1.0, false);
-  add_title(r, view.title);
   // Straight at the plane, from the side the pair stands on, far enough back to see the wake
   // from the rotors down to the ground.
   const Eigen::Vector3d focus(view.aircraft_centre.x(), 0.5 * view.pair_axis_point.y(), view.pair_axis_point.z());
   const double side = view.pair_axis_point.z() >= 0.0 ? 1.0 : -1.0;
-  render(r, focus, focus + Eigen::Vector3d(0.0, 0.0, side * 3.5 * view.aircraft_size_m), path, "slice picture");
+  const vtkSmartPointer<vtkRenderWindow> window =
+      framed(r, focus, focus + Eigen::Vector3d(0.0, 0.0, side * 3.5 * view.aircraft_size_m));
+  // The camera looks square at the slice through `focus`: the scale holds all over it.
+  annotate(window, r, view, focus, "in the slice plane");
+  add_colour_bar(r, lut, "speed (m/s)");
+  render(window, r, path, "slice picture");
 }
 
 }  // namespace evtol::app

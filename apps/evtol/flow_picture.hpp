@@ -2,8 +2,9 @@
 // Pictures of a coupled flight's flow (the paper's Figs. 10-12), rendered off-screen through
 // VTK from the flow series' grid (SI: nodes in metres, the cell array `velocity` in m/s):
 // the isosurface where the speed is 10 m/s with the aircraft's walls and the ground, and the
-// speed on the vertical plane through a coaxial pair's axis. VTK needs an X server (the README's
-// commands run under xvfb-run when none is set).
+// speed on the vertical plane through a coaxial pair's axis. Each carries the annotations of
+// picture_annotations.hpp (triad, length scale; a legend or the speed's colour bar). VTK needs an
+// X server (the README's commands run under xvfb-run when none is set).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,8 +1,13 @@
 #include "surface_picture.hpp"
 
 #include "figure.hpp"
+#include "picture_annotations.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -52,8 +57,31 @@ vtkNew<vtkPolyData> polydata(const std::vector<TaggedTriangles>& walls) {
   return data;
 }
 
-void add_view(vtkRenderWindow* window, vtkPolyData* data, const double viewport[4], const Eigen::Vector3d& focus,
-              const Eigen::Vector3d& from, const std::string& title) {
+// One line a colour in the walls' order, naming the tags drawn in it ("hubs, hub": the body
+// domain's and the propeller domains' hubs share theirs). A tag may come once per domain.
+std::vector<app::LegendEntry> tag_legend(const std::vector<TaggedTriangles>& walls) {
+  std::vector<std::array<unsigned char, 3>> colours;
+  std::vector<std::vector<std::string>> tags;  // per colour
+  for (const TaggedTriangles& w : walls) {
+    const auto c = colour_of(w.tag);
+    const auto at = static_cast<std::size_t>(std::find(colours.begin(), colours.end(), c) - colours.begin());
+    if (at == colours.size()) {
+      colours.push_back(c);
+      tags.emplace_back();
+    }
+    if (std::find(tags[at].begin(), tags[at].end(), w.tag) == tags[at].end()) tags[at].push_back(w.tag);
+  }
+  std::vector<app::LegendEntry> entries;
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    entries.push_back({fmt::format("{}", fmt::join(tags[i], ", ")),
+                       {colours[i][0] / 255.0, colours[i][1] / 255.0, colours[i][2] / 255.0}});
+  }
+  return entries;
+}
+
+// A view of the walls in `viewport`, its triad and a length scale true at `focus` (`focus_name`).
+vtkRenderer* add_view(vtkRenderWindow* window, vtkPolyData* data, const double viewport[4], const Eigen::Vector3d& focus,
+                      const Eigen::Vector3d& from, const std::string& title, const std::string& focus_name) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(data);
   mapper->SetScalarModeToUseCellData();
@@ -71,7 +99,10 @@ void add_view(vtkRenderWindow* window, vtkPolyData* data, const double viewport[
   label->SetInput(title.c_str());
   label->GetTextProperty()->SetFontSize(20);
   label->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-  label->SetDisplayPosition(12, 12);
+  // In the renderer's own pixels: a display position would put the right view's title in the
+  // left view, where the right renderer does not draw.
+  label->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+  label->GetPositionCoordinate()->SetValue(12.0, 12.0);
   renderer->AddActor2D(label);
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(focus.data());
@@ -79,6 +110,9 @@ void add_view(vtkRenderWindow* window, vtkPolyData* data, const double viewport[
   camera->SetViewUp(0.0, 1.0, 0.0);
   renderer->ResetCameraClippingRange();
   window->AddRenderer(renderer);
+  app::add_orientation_triad(window, renderer);
+  app::add_length_scale(renderer, focus, "at " + focus_name);
+  return renderer;
 }
 
 }  // namespace
@@ -93,11 +127,13 @@ void write_surface_png(const std::vector<TaggedTriangles>& walls, const PictureV
   // From front-port-above for the aircraft, from above and aside for the rotor.
   const double left[4] = {0.0, 0.0, 0.5, 1.0}, right[4] = {0.5, 0.0, 1.0, 1.0};
   const Eigen::Vector3d dir_a = Eigen::Vector3d(1.0, 0.8, -1.3).normalized();
-  add_view(window, data, left, view.aircraft_centre, view.aircraft_centre + 2.2 * view.aircraft_size_m * dir_a,
-           "aircraft surface mesh");
+  vtkRenderer* whole = add_view(window, data, left, view.aircraft_centre,
+                                view.aircraft_centre + 2.2 * view.aircraft_size_m * dir_a, "aircraft surface mesh",
+                                "the aircraft's centre of mass");
+  app::add_legend(whole, tag_legend(walls));
   const Eigen::Vector3d dir_r = Eigen::Vector3d(0.6, 1.0, -0.9).normalized();
   add_view(window, data, right, view.rotor_centre, view.rotor_centre + 4.5 * view.rotor_radius_m * dir_r,
-           "one rotor: blades and hub");
+           "one rotor: blades and hub", "the rotor's centre");
   window->Render();
   app::save_window_png(window, path, "picture");
 }

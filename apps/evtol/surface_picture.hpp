@@ -1,8 +1,9 @@
 #pragma once
 // A PNG of the aircraft's surface mesh (the walls of the grid: fuselage, arms, hubs, blades),
 // rendered off-screen through VTK: the whole aircraft on the left, one rotor close up on the
-// right, each wall tag in its own colour with the triangle edges drawn. VTK needs an X server
-// (the README's commands run under xvfb-run when none is set).
+// right, each wall tag in its own colour (named in a legend) with the triangle edges drawn, each
+// view with an x-y-z triad and a length scale. VTK needs an X server (the README's commands run
+// under xvfb-run when none is set).
 #include <array>
 #include <filesystem>
 #include <string>
