@@ -240,6 +240,7 @@ Bounds CaseFile::registered_bounds(const std::string& key, KeyKind kind) const {
 
 void CaseFile::refuse_explicit(const std::string& key) const {
   if (registry_ != nullptr) {
+    if (const KeySpec* spec = registry_(key); spec != nullptr && spec->bounds_from_case) return;
     throw std::logic_error(fmt::format("case key '{}': a registered key takes its accepted values from the registry", key));
   }
 }
@@ -392,6 +393,19 @@ std::array<double, 3> CaseFile::vector3_in(const std::string& key, const Bounds&
   const std::vector<double> v = read_numbers(key, 3, 3, fmt::format("an array of three numbers, each {}", bounds.text), bounds);
   record(key, canonical(v), std::nullopt);
   return {v[0], v[1], v[2]};
+}
+
+std::array<double, 3> CaseFile::vector3_or(const std::string& key, const std::array<double, 3>& fallback) {
+  const Bounds bounds = registered_bounds(key, KeyKind::vector3);
+  read_.insert(key);
+  if (find(key) == nullptr) {
+    const std::vector<double> v(fallback.begin(), fallback.end());
+    record(key, canonical(v), canonical(v));
+    return fallback;
+  }
+  const std::array<double, 3> v = vector3_in(key, bounds);
+  defaults_[key] = canonical(std::vector<double>(fallback.begin(), fallback.end()));
+  return v;
 }
 
 std::vector<double> CaseFile::numbers_or(const std::string& key, const std::vector<double>& fallback) {

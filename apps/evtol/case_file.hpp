@@ -78,6 +78,8 @@ class CaseFile {
   [[nodiscard]] std::string text(const std::string& key);
   [[nodiscard]] std::array<double, 3> vector3(const std::string& key);
   [[nodiscard]] std::array<double, 3> vector3(const std::string& key, const Bounds& bounds);
+  /// Three numbers within the registry's bounds, or the fallback when absent (registered keys).
+  [[nodiscard]] std::array<double, 3> vector3_or(const std::string& key, const std::array<double, 3>& fallback);
   /// A non-empty array of numbers, each within bounds; the fallback when the key is absent.
   [[nodiscard]] std::vector<double> numbers_or(const std::string& key, const std::vector<double>& fallback);
   [[nodiscard]] std::vector<double> numbers_or(const std::string& key, const std::vector<double>& fallback,
@@ -93,6 +95,8 @@ class CaseFile {
   /// What each key read came to, as canonical text (numbers in their shortest exact form,
   /// strings quoted, arrays bracketed), defaults included; sorted by key.
   [[nodiscard]] const std::map<std::string, std::string>& resolved() const { return resolved_; }
+  /// The defaults the readers passed, by key (those of the keys read with one).
+  [[nodiscard]] const std::map<std::string, std::string>& defaults() const { return defaults_; }
   /// The default a reader passed for the key, as canonical text; none for a required key or
   /// one not read.
   [[nodiscard]] std::optional<std::string> default_of(const std::string& key) const;

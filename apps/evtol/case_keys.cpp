@@ -1,52 +1,22 @@
 #include "case_keys.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <limits>
 #include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "case_key_builders.hpp"
 #include "inner_scheme_choice.hpp"
 
 namespace evtol::app {
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
+using namespace key_builders;
 
-Bounds any() { return {}; }
-Bounds positive() { return Bounds::positive(); }
-Bounds non_negative() { return Bounds::non_negative(); }
-Bounds between(double lo, double hi) { return Bounds::between(lo, hi); }
-Bounds above_open(double lo, double hi, std::string text) { return Bounds{lo, hi, true, std::move(text)}; }
-Bounds whole_from(long lo) {
-  return Bounds{static_cast<double>(lo), 1e9, false, fmt::format("a whole number >= {}", lo)};
-}
-Bounds whole_between(long lo, long hi) {
-  return Bounds{static_cast<double>(lo), static_cast<double>(hi), false, fmt::format("a whole number in [{}, {}]", lo, hi)};
-}
-
-KeySpec number(std::string name, std::string unit, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
-  return KeySpec{std::move(name), KeyKind::number, std::move(unit), std::move(b), {}, r, std::move(what)};
-}
-KeySpec integer(std::string name, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
-  return KeySpec{std::move(name), KeyKind::integer, "", std::move(b), {}, r, std::move(what)};
-}
-KeySpec vector3(std::string name, std::string unit, Bounds b, std::string what) {
-  return KeySpec{std::move(name), KeyKind::vector3, std::move(unit), std::move(b), {}, OnRestart::refuse, std::move(what)};
-}
-KeySpec boolean(std::string name, std::string what) {
-  return KeySpec{std::move(name), KeyKind::boolean, "", Bounds{}, {}, OnRestart::refuse, std::move(what)};
-}
-KeySpec choice(std::string name, std::vector<std::string> choices, std::string what) {
-  return KeySpec{std::move(name), KeyKind::choice, "", Bounds{}, std::move(choices), OnRestart::refuse, std::move(what)};
-}
-
-std::vector<std::string> inner_schemes() {
-  std::vector<std::string> names;
-  for (const evtol::mgfv::InnerScheme s : all_inner_schemes) names.emplace_back(evtol::mgfv::to_string(s));
-  return names;
-}
 
 // The gains' units: handling (rad/s of propeller speed) per error (m/s of climb rate, rad/s of
 // a body rate) and per the error's rate.
@@ -265,21 +235,29 @@ const KeySpec& flight_case_key(std::string_view name) {
   return *k;
 }
 
-std::string case_key_reference(const CaseFile& c) {
+std::string key_reference(std::span<const KeySpec> specs,
+                          const std::function<std::optional<std::string>(const KeySpec&)>& default_of, bool restart) {
   std::string out;
   std::string table;
-  for (const KeySpec& k : keys()) {
+  for (const KeySpec& k : specs) {
     if (const std::string t = table_of(k.name); t != table) {
       table = t;
-      out += fmt::format("\n### [{}]\n\n| key | kind | unit | default | accepted | restart | meaning |\n"
-                         "| --- | --- | --- | --- | --- | --- | --- |\n", table);
+      out += restart ? fmt::format("\n### [{}]\n\n| key | kind | unit | default | accepted | restart | meaning |\n"
+                                   "| --- | --- | --- | --- | --- | --- | --- |\n", table)
+                     : fmt::format("\n### [{}]\n\n| key | kind | unit | default | accepted | meaning |\n"
+                                   "| --- | --- | --- | --- | --- | --- |\n", table);
     }
-    const std::optional<std::string> d = c.default_of(k.name);
-    out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", k.name.substr(table.size() + 1), to_string(k.kind),
-                       k.unit.empty() ? "-" : k.unit, d ? fmt::format("`{}`", *d) : std::string("required"),
-                       accepted(k), restart_text(k.restart), k.what);
+    const std::optional<std::string> d = default_of(k);
+    const std::string shown = !d ? std::string("required") : k.default_from_case.empty() ? fmt::format("`{}`", *d) : *d;
+    out += fmt::format("| `{}` | {} | {} | {} | {} |", k.name.substr(table.size() + 1), to_string(k.kind),
+                       k.unit.empty() ? "-" : k.unit, shown, accepted(k));
+    out += restart ? fmt::format(" {} | {} |\n", restart_text(k.restart), k.what) : fmt::format(" {} |\n", k.what);
   }
   return out;
+}
+
+std::string case_key_reference(const CaseFile& c) {
+  return key_reference(keys(), [&](const KeySpec& k) { return c.default_of(k.name); }, true);
 }
 
 }  // namespace evtol::app

@@ -51,6 +51,7 @@ struct PropcalOptions : CommandOptions {
 /// `evtol keys`: the case-key reference (docs/case-keys.md), to stdout or a file.
 struct KeysOptions {
   std::optional<std::filesystem::path> out;
+  bool flow = false;  // the keys of `evtol flow`'s case instead of the flight case's
 };
 
 int run_tune(const CommandOptions& options);

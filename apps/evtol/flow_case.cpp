@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 #include <Eigen/Geometry>
 
+#include "case_keys.hpp"
 #include "flow_tree_case.hpp"
 #include "io/gmsh_mesh_reader.hpp"
 #include "inner_scheme_choice.hpp"
@@ -23,23 +24,19 @@ namespace fs = std::filesystem;
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-Eigen::Vector3d vector3_or(CaseFile& c, const std::string& key, const Eigen::Vector3d& fallback,
-                           const Bounds& bounds = {}) {
-  return c.has(key) ? vec(c.vector3(key, bounds)) : fallback;
+Eigen::Vector3d vector3_or(CaseFile& c, const std::string& key, const Eigen::Vector3d& fallback) {
+  return vec(c.vector3_or(key, {fallback.x(), fallback.y(), fallback.z()}));
 }
 
 }  // namespace
 
-int integer_or(CaseFile& c, const std::string& key, int fallback, int lo, int hi) {
-  const Bounds b{static_cast<double>(lo), static_cast<double>(hi), false,
-                 fmt::format("an integer in [{}, {}]", lo, hi)};
-  const double x = c.number_or(key, fallback, b);
-  if (x != std::floor(x)) throw c.error_at(key, fmt::format("expected {}, got {:g}", b.text, x));
-  return static_cast<int>(x);
+int integer_or(CaseFile& c, const std::string& key, int fallback) {
+  // The registry's bounds of these keys are within int.
+  return static_cast<int>(c.integer_or(key, fallback));
 }
 
-std::string required_choice(CaseFile& c, const std::string& file, const std::string& key,
-                            const std::vector<std::string>& allowed) {
+std::string required_choice(CaseFile& c, const std::string& file, const std::string& key) {
+  const std::vector<std::string>& allowed = flow_case_key(key).choices;
   if (!c.has(key)) {
     const std::size_t dot = key.rfind('.');
     const std::string section = key.substr(0, dot);
@@ -47,14 +44,14 @@ std::string required_choice(CaseFile& c, const std::string& file, const std::str
     if (c.has(section)) throw c.error_at(section, fmt::format("missing key '{}' ({})", key.substr(dot + 1), expected));
     throw CaseError(fmt::format("{}: missing key '{}' ({})", file, key, expected));
   }
-  return c.choice_or(key, allowed.front(), allowed);
+  return c.choice_or(key, allowed.front());
 }
 
 evtol::mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const evtol::mgfv::Primitive& fallback) {
   evtol::mgfv::Primitive w;
-  w.rho = c.number_or(prefix + ".rho", fallback.rho, Bounds::positive());
+  w.rho = c.number_or(prefix + ".rho", fallback.rho);
   w.u = vector3_or(c, prefix + ".u", fallback.u);
-  w.p = c.number_or(prefix + ".p", fallback.p, Bounds::positive());
+  w.p = c.number_or(prefix + ".p", fallback.p);
   return w;
 }
 
@@ -62,7 +59,7 @@ Boundary read_boundary(CaseFile& c, const std::string& file, const std::string& 
                        const evtol::mgfv::Primitive& far) {
   Boundary b;
   b.tag = tag;
-  b.kind_name = required_choice(c, file, prefix + ".kind", {"slip_wall", "ground", "far_field", "symmetry"});
+  b.kind_name = required_choice(c, file, prefix + ".kind");
   if (b.kind_name == "slip_wall") {
     b.condition.kind = evtol::mgfv::BoundaryKind::slip_wall;
   } else if (b.kind_name == "ground") {
@@ -88,10 +85,8 @@ namespace {
 
 // The options that apply to a mesh whatever its source.
 void read_mesh_options(CaseFile& c, MeshSpec& m) {
-  m.jitter = c.number_or("mesh.jitter", m.jitter, Bounds::between(0.0, 0.45));
-  const double seed = c.number_or("mesh.seed", 1.0, Bounds::between(0.0, 9007199254740992.0));
-  if (seed != std::floor(seed)) throw c.error_at("mesh.seed", fmt::format("expected a whole number, got {:g}", seed));
-  m.seed = static_cast<std::uint64_t>(seed);
+  m.jitter = c.number_or("mesh.jitter", m.jitter);
+  m.seed = static_cast<std::uint64_t>(c.integer_or("mesh.seed", 1));
   m.renumber = c.boolean_or("mesh.renumber", m.renumber);
 }
 
@@ -115,12 +110,11 @@ MeshSpec read_single_mesh_file(CaseFile& c) {
 MeshSpec read_mesh(CaseFile& c, const std::string& file) {
   if (c.has("mesh.file")) return read_single_mesh_file(c);
   MeshSpec m;
-  m.generator_name = required_choice(c, file, "mesh.generator", {"box_hexahedra", "box_tetrahedra", "box_mixed"});
+  m.generator_name = required_choice(c, file, "mesh.generator");
   m.generator = m.generator_name == "box_hexahedra"    ? Generator::box_hexahedra
                 : m.generator_name == "box_tetrahedra" ? Generator::box_tetrahedra
                                                        : Generator::box_mixed;
-  const Bounds count{1.0, 100000.0, false, "an integer in [1, 100000]"};
-  const std::array<double, 3> n = c.vector3("mesh.cells", count);
+  const std::array<double, 3> n = c.vector3("mesh.cells");
   for (std::size_t i = 0; i < 3; ++i) {
     if (n[i] != std::floor(n[i])) {
       throw c.error_at("mesh.cells", fmt::format("expected whole numbers of cells; element {} is {:g}", i + 1, n[i]));
@@ -134,7 +128,7 @@ MeshSpec read_mesh(CaseFile& c, const std::string& file) {
                        (m.generator == Generator::box_tetrahedra ? 6.0 : 1.0);
   if (total > 5e7)
     throw c.error_at("mesh.cells", fmt::format("{:.3g} cells is more than this command handles (5e7)", total));
-  m.lengths = vec(c.vector3("mesh.lengths", Bounds::positive()));
+  m.lengths = vec(c.vector3("mesh.lengths"));
   m.origin = vector3_or(c, "mesh.origin", m.origin);
   read_mesh_options(c, m);
   return m;
@@ -167,8 +161,8 @@ void read_initial(CaseFile& c, FlowCase& f) {
   if (c.has("initial.vortex")) {
     Vortex v;
     v.centre = vec(c.vector3("initial.vortex.centre"));
-    v.strength = c.number("initial.vortex.strength", Bounds::non_negative());
-    v.radius = c.number_or("initial.vortex.radius", v.radius, Bounds::positive());
+    v.strength = c.number("initial.vortex.strength");
+    v.radius = c.number_or("initial.vortex.radius", v.radius);
     const double g = f.op.gas.gamma;
     const double dip =
         (g - 1.0) * v.strength * v.strength / (8.0 * g * std::numbers::pi * std::numbers::pi) * std::exp(1.0);
@@ -185,10 +179,9 @@ void read_initial(CaseFile& c, FlowCase& f) {
   if (c.has("initial.pulse")) {
     Pulse pulse;
     pulse.centre = vec(c.vector3("initial.pulse.centre"));
-    pulse.width = c.number("initial.pulse.width", Bounds::positive());
-    const Bounds above{-1.0, std::numeric_limits<double>::infinity(), true, "a number above -1"};
-    pulse.rho = c.number_or("initial.pulse.rho", 0.0, above);
-    pulse.p = c.number_or("initial.pulse.p", 0.0, above);
+    pulse.width = c.number("initial.pulse.width");
+    pulse.rho = c.number_or("initial.pulse.rho", 0.0);
+    pulse.p = c.number_or("initial.pulse.p", 0.0);
     f.pulse = pulse;
   }
 }
@@ -200,7 +193,7 @@ void read_boundaries(CaseFile& c, FlowCase& f, const std::vector<std::string>& n
 
 void read_motion(CaseFile& c, FlowCase& f) {
   Motion& m = f.motion;
-  m.kind_name = c.choice_or("motion.kind", "none", {"none", "rigid", "deformation", "piston"});
+  m.kind_name = c.choice_or("motion.kind", "none");
   m.centre = f.mesh.origin + 0.5 * f.mesh.lengths;
   const auto rigid_part = [&] {
     m.velocity = vector3_or(c, "motion.velocity", m.velocity);
@@ -214,49 +207,48 @@ void read_motion(CaseFile& c, FlowCase& f) {
     rigid_part();
   } else if (m.kind_name == "deformation") {
     m.kind = MotionKind::deformation;
-    m.amplitude = c.number("motion.amplitude", Bounds::between(0.0, 1.0));
-    m.frequency = c.number("motion.frequency", Bounds::non_negative());
+    m.amplitude = c.number("motion.amplitude");
+    m.frequency = c.number("motion.frequency");
     rigid_part();
   } else {
     m.kind = MotionKind::piston;
-    m.speed = c.number("motion.speed", Bounds::positive());
+    m.speed = c.number("motion.speed");
   }
 }
 
 void read_solver(CaseFile& c, FlowCase& f) {
-  const int order = integer_or(c, "solver.order", 2, 1, 2);
+  const int order = integer_or(c, "solver.order", 2);
   f.op.second_order = order == 2;
-  f.limiter_name = c.choice_or("solver.limiter", "van_leer_recast",
-                               {"van_leer_recast", "venkatakrishnan", "barth_jespersen", "none"});
+  f.limiter_name = c.choice_or("solver.limiter", "van_leer_recast");
   f.op.limiter = f.limiter_name == "van_leer_recast"   ? evtol::mgfv::Limiter::van_leer_recast
                  : f.limiter_name == "venkatakrishnan" ? evtol::mgfv::Limiter::venkatakrishnan
                  : f.limiter_name == "barth_jespersen" ? evtol::mgfv::Limiter::barth_jespersen
                                                        : evtol::mgfv::Limiter::none;
-  f.op.gradient = c.choice_or("solver.gradient", "green_gauss", {"green_gauss", "least_squares"}) == "least_squares"
+  f.op.gradient = c.choice_or("solver.gradient", "green_gauss") == "least_squares"
                       ? evtol::mgfv::Gradient::least_squares
                       : evtol::mgfv::Gradient::green_gauss;
-  f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix, Bounds::between(0.0, 1.0));
-  f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k, Bounds::positive());
-  f.op.flux_level = c.number_or("solver.flux_level", f.op.flux_level, Bounds::between(0.5, 1.0));
-  f.dual.cfl = c.number_or("solver.cfl", f.dual.cfl, Bounds::positive());
-  f.dual.max_iterations = integer_or(c, "solver.max_inner", f.dual.max_iterations, 1, 100000);
-  f.dual.relative_drop = c.number_or("solver.relative_drop", f.dual.relative_drop, Bounds::between(0.0, 1.0));
-  f.dual.absolute_floor = c.number_or("solver.absolute_floor", f.dual.absolute_floor, Bounds::non_negative());
+  f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix);
+  f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k);
+  f.op.flux_level = c.number_or("solver.flux_level", f.op.flux_level);
+  f.dual.cfl = c.number_or("solver.cfl", f.dual.cfl);
+  f.dual.max_iterations = integer_or(c, "solver.max_inner", f.dual.max_iterations);
+  f.dual.relative_drop = c.number_or("solver.relative_drop", f.dual.relative_drop);
+  f.dual.absolute_floor = c.number_or("solver.absolute_floor", f.dual.absolute_floor);
   // 0 (never) unless asked: the limiters are held after that many iterations of a step.
   f.dual.freeze_limiter_after =
-      integer_or(c, "solver.freeze_limiter_after", f.dual.freeze_limiter_after, 0, 100000);
+      integer_or(c, "solver.freeze_limiter_after", f.dual.freeze_limiter_after);
   // 1 unless asked: the held values are the smallest of that many iterations' up to the hold.
-  f.dual.freeze_limiter_span = integer_or(c, "solver.freeze_limiter_span", f.dual.freeze_limiter_span, 1, 100000);
-  f.dual.scheme = inner_scheme(c, "solver.inner_scheme", f.dual.scheme);
-  f.dual.sweep_blocks = integer_or(c, "solver.sweep_blocks", f.dual.sweep_blocks, 1, 100000);
-  f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension, 1, 1000);
+  f.dual.freeze_limiter_span = integer_or(c, "solver.freeze_limiter_span", f.dual.freeze_limiter_span);
+  f.dual.scheme = parse_inner_scheme(c.choice_or("solver.inner_scheme", evtol::mgfv::to_string(f.dual.scheme)));
+  f.dual.sweep_blocks = integer_or(c, "solver.sweep_blocks", f.dual.sweep_blocks);
+  f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension);
   f.dual.krylov_tolerance =
-      c.number_or("solver.krylov_tolerance", f.dual.krylov_tolerance, Bounds{0.0, 1.0, true, "a number in (0, 1)"});
+      c.number_or("solver.krylov_tolerance", f.dual.krylov_tolerance);
 }
 
 void read_exact(CaseFile& c, FlowCase& f) {
   Exact& e = f.exact;
-  e.kind_name = c.choice_or("exact.kind", "none", {"none", "sod", "free_stream", "vortex"});
+  e.kind_name = c.choice_or("exact.kind", "none");
   e.kind = e.kind_name == "sod"           ? ExactKind::sod
            : e.kind_name == "free_stream" ? ExactKind::free_stream
            : e.kind_name == "vortex"      ? ExactKind::vortex
@@ -284,6 +276,7 @@ void read_exact(CaseFile& c, FlowCase& f) {
 }  // namespace
 
 FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std::string>& boundary_names) {
+  c.bind_registry(&find_flow_case_key);
   FlowCase f;
   f.source = file.string();
   f.name = file.stem().string();
@@ -312,8 +305,8 @@ FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std
   } else {
     read_boundaries(c, f, boundary_names);
   }
-  f.dt = c.number("time.dt", Bounds::positive());
-  f.end_time = c.number("time.end_time", Bounds::positive());
+  f.dt = c.number("time.dt");
+  f.end_time = c.number("time.end_time");
   if (!f.tree) read_motion(c, f);
   if (f.motion.kind == MotionKind::piston && !(f.motion.speed * f.end_time < f.mesh.lengths.x())) {
     throw c.error_at("motion.speed",
@@ -322,7 +315,7 @@ FlowCase read_flow_case(CaseFile& c, const fs::path& file, const std::vector<std
                                  f.motion.speed, f.mesh.lengths.x(), f.mesh.lengths.x() / f.motion.speed, f.end_time));
   }
   read_solver(c, f);
-  f.every = integer_or(c, "output.every", f.every, 1, 100000000);
+  f.every = integer_or(c, "output.every", f.every);
   f.cells_csv = c.boolean_or("output.cells_csv", f.cells_csv);
   read_exact(c, f);
   if (f.end_time / f.dt > 1e7) {

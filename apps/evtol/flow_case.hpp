@@ -140,10 +140,9 @@ struct FlowCase {
 // Readers of parts of a case, shared with the tree layout (flow_tree_case.cpp).
 
 /// An integer in [lo, hi], or the fallback when absent.
-[[nodiscard]] int integer_or(CaseFile& c, const std::string& key, int fallback, int lo, int hi);
+[[nodiscard]] int integer_or(CaseFile& c, const std::string& key, int fallback);
 /// A required choice; a missing key is reported at its section when that exists.
-[[nodiscard]] std::string required_choice(CaseFile& c, const std::string& file, const std::string& key,
-                                          const std::vector<std::string>& allowed);
+[[nodiscard]] std::string required_choice(CaseFile& c, const std::string& file, const std::string& key);
 /// rho, u, p under `prefix`, each defaulting to the fallback's.
 [[nodiscard]] evtol::mgfv::Primitive read_state(CaseFile& c, const std::string& prefix, const evtol::mgfv::Primitive& fallback);
 /// The condition of table `prefix` (kind and, for a far field, its state) for tag `tag`.

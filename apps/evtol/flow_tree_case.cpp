@@ -81,15 +81,15 @@ bool same_surface(const evtol::mgfv::StarShape& a, const evtol::mgfv::StarShape&
 }
 
 evtol::mgfv::StarShape read_shape(CaseFile& c, const std::string& file, const std::string& prefix) {
-  const std::string kind = required_choice(c, file, prefix + ".kind", {"box", "sphere", "cylinder"});
+  const std::string kind = required_choice(c, file, prefix + ".kind");
   const Eigen::Vector3d centre = vec(c.vector3(prefix + ".centre"));
   try {
-    if (kind == "box") return evtol::mgfv::star_box(centre, vec(c.vector3(prefix + ".half_extents", Bounds::positive())));
-    if (kind == "sphere") return evtol::mgfv::star_sphere(centre, c.number(prefix + ".radius", Bounds::positive()));
+    if (kind == "box") return evtol::mgfv::star_box(centre, vec(c.vector3(prefix + ".half_extents")));
+    if (kind == "sphere") return evtol::mgfv::star_sphere(centre, c.number(prefix + ".radius"));
     const Eigen::Vector3d axis = vec(c.vector3(prefix + ".axis"));
     if (!(axis.norm() > 0.0)) throw c.error_at(prefix + ".axis", "expected a nonzero axis");
-    return evtol::mgfv::star_cylinder(centre, axis, c.number(prefix + ".radius", Bounds::positive()),
-                               c.number(prefix + ".half_height", Bounds::positive()));
+    return evtol::mgfv::star_cylinder(centre, axis, c.number(prefix + ".radius"),
+                               c.number(prefix + ".half_height"));
   } catch (const std::invalid_argument& e) {
     throw c.error_at(prefix, e.what());
   }
@@ -128,18 +128,17 @@ DomainMesh read_domain_mesh(CaseFile& c, const std::string& file, const std::str
     m.source = path.string();
     return m;
   }
-  m.source = required_choice(c, file, p + ".generator", {"star_ball", "star_shell"});
+  m.source = required_choice(c, file, p + ".generator");
   evtol::mgfv::StarGrid g;
-  const Bounds count{1.0, 10000.0, false, "an integer in [1, 10000]"};
-  const std::array<double, 3> n = c.vector3(p + ".cells", count);
+  const std::array<double, 3> n = c.vector3(p + ".cells");
   for (std::size_t i = 0; i < 3; ++i) {
     if (n[i] != std::floor(n[i])) {
       throw c.error_at(p + ".cells", fmt::format("expected whole numbers of cells; element {} is {:g}", i + 1, n[i]));
     }
     g.cells[i] = static_cast<evtol::mgfv::Index>(n[i]);
   }
-  g.layers = integer_or(c, p + ".layers", static_cast<int>(g.layers), 1, 10000);
-  g.growth = c.number_or(p + ".growth", g.growth, Bounds::positive());
+  g.layers = integer_or(c, p + ".layers", static_cast<int>(g.layers));
+  g.growth = c.number_or(p + ".growth", g.growth);
   g.equal_angle_spacing = c.boolean_or(p + ".equal_angle_spacing", g.equal_angle_spacing);
   const double surface = 2.0 * (n[0] * n[1] + n[1] * n[2] + n[2] * n[0]);
   const double total = surface * static_cast<double>(g.layers) + (m.source == "star_ball" ? n[0] * n[1] * n[2] : 0.0);
@@ -280,7 +279,7 @@ std::shared_ptr<TreeCase> read_tree_domains(CaseFile& c) {
     TreeDomainInfo dom;
     dom.name = name;
     if (root) {
-      dom.velocity = c.has(d + ".velocity") ? vec(c.vector3(d + ".velocity")) : Eigen::Vector3d::Zero();
+      dom.velocity = vec(c.vector3_or(d + ".velocity", {0.0, 0.0, 0.0}));
       DomainMesh m = read_domain_mesh(c, file, name);
       dom.mesh_source = m.source;
       try {
@@ -293,7 +292,7 @@ std::shared_ptr<TreeCase> read_tree_domains(CaseFile& c) {
       continue;
     }
     dom.parent = parent_of.at(name);
-    const std::string shape_name = required_choice(c, file, d + ".shape", {"sphere", "cylinder"});
+    const std::string shape_name = required_choice(c, file, d + ".shape");
     const evtol::sliding::DomainShape shape =
         shape_name == "sphere" ? evtol::sliding::DomainShape::sphere : evtol::sliding::DomainShape::cylinder;
     const Eigen::Vector3d centre = vec(c.vector3(d + ".centre"));

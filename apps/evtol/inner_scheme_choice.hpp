@@ -22,11 +22,4 @@ inline evtol::mgfv::InnerScheme parse_inner_scheme(const std::string& name) {
   throw std::logic_error("unknown inner scheme '" + name + "'");
 }
 
-/// Reads an inner scheme from a case that is not bound to a registry.
-inline evtol::mgfv::InnerScheme inner_scheme(CaseFile& c, const std::string& key, evtol::mgfv::InnerScheme fallback) {
-  std::vector<std::string> names;
-  for (const evtol::mgfv::InnerScheme s : all_inner_schemes) names.emplace_back(evtol::mgfv::to_string(s));
-  return parse_inner_scheme(c.choice_or(key, evtol::mgfv::to_string(fallback), names));
-}
-
 }  // namespace evtol::app

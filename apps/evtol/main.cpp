@@ -111,6 +111,7 @@ int main(int argc, char** argv) {
   evtol::app::KeysOptions keys;
   CLI::App* keys_cmd = app.add_subcommand("keys", "print the flight case's keys: kind, unit, default, bounds, restart rule");
   keys_cmd->add_option("--out", keys.out, "write the reference (Markdown) to this file instead");
+  keys_cmd->add_flag("--flow", keys.flow, "the keys of `evtol flow`'s case instead of the flight case's");
 
   try {
     app.parse(argc, argv);

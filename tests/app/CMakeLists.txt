@@ -1,8 +1,10 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
 evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp restart_inputs_test.cpp
-                 LIBS evtol_app_core LABELS unit)
-target_compile_definitions(app_tests PRIVATE EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
+                 flow_case_keys_test.cpp LIBS evtol_app_core LABELS unit)
+target_compile_definitions(app_tests PRIVATE EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml"
+                           EVTOL_FLOW_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/flow"
+                           EVTOL_FLOW_TEST_CASES="${PROJECT_SOURCE_DIR}/tests/flow_app/cases")
 
 set(_cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
@@ -49,6 +51,13 @@ add_test(NAME "cli: docs/case-keys.md is the generated reference"
          COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/docs/case-keys.md ${_work}/case-keys.md)
 set_tests_properties("cli: docs/case-keys.md is the generated reference" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED case_keys)
+evtol_cli_test("keys --flow writes the flow case's reference" CODE 0 REGEX "wrote .*flow-case-keys\\.md"
+               ARGS keys --flow --out ${_work}/flow-case-keys.md)
+set_tests_properties("cli: keys --flow writes the flow case's reference" PROPERTIES FIXTURES_SETUP flow_case_keys)
+add_test(NAME "cli: docs/flow-case-keys.md is the generated reference"
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/docs/flow-case-keys.md ${_work}/flow-case-keys.md)
+set_tests_properties("cli: docs/flow-case-keys.md is the generated reference" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED flow_case_keys)
 evtol_cli_test("flow without a case says it needs one" CODE 3 REGEX "not available in this build" ARGS flow)
 # The CFD flight on the tiny disk grid, a few flow steps (the spin-up and the first of the
 # flight), with a checkpoint; then the same run restarted from it must write the same history.

@@ -65,10 +65,10 @@ evtol_cli_test("refuses a bad value" CODE 2 OUT ${_work}/bad-value
                 REGEX "--set solver\\.limiter=minmod: key 'solver\\.limiter': expected one of"
                 ARGS flow ${_examples}/sod.toml --set solver.limiter=minmod --out ${_work}/bad-value)
 evtol_cli_test("refuses a negative iteration count for the held limiters" CODE 2 OUT ${_work}/bad-freeze
-                REGEX "--set solver\\.freeze_limiter_after=-1: key 'solver\\.freeze_limiter_after': expected an integer in \\[0, 100000\\]"
+                REGEX "--set solver\\.freeze_limiter_after=-1: key 'solver\\.freeze_limiter_after': expected a whole number in \\[0, 100000\\]"
                 ARGS flow ${_examples}/sod.toml --set solver.freeze_limiter_after=-1 --out ${_work}/bad-freeze)
 evtol_cli_test("refuses a hold over no iterations" CODE 2 OUT ${_work}/bad-span
-                REGEX "--set solver\\.freeze_limiter_span=0: key 'solver\\.freeze_limiter_span': expected an integer in \\[1, 100000\\]"
+                REGEX "--set solver\\.freeze_limiter_span=0: key 'solver\\.freeze_limiter_span': expected a whole number in \\[1, 100000\\]"
                 ARGS flow ${_examples}/sod.toml --set solver.freeze_limiter_span=0 --out ${_work}/bad-span)
 evtol_cli_test("refuses a piston that would reach the far wall" CODE 2 OUT ${_work}/bad-piston
                 REGEX "the piston reaches the xmax end"

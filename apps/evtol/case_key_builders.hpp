@@ -1,0 +1,57 @@
+#pragma once
+// The short constructors of registry entries that case_keys.cpp and flow_case_keys.cpp write
+// their tables with (internal to the app).
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "case_keys.hpp"
+#include "inner_scheme_choice.hpp"
+
+namespace evtol::app::key_builders {
+
+inline constexpr double inf = std::numeric_limits<double>::infinity();
+
+inline Bounds any() { return {}; }
+inline Bounds positive() { return Bounds::positive(); }
+inline Bounds non_negative() { return Bounds::non_negative(); }
+inline Bounds between(double lo, double hi) { return Bounds::between(lo, hi); }
+inline Bounds above_open(double lo, double hi, std::string text) { return Bounds{lo, hi, true, std::move(text)}; }
+inline Bounds whole_from(long lo) {
+  return Bounds{static_cast<double>(lo), 1e9, false, fmt::format("a whole number >= {}", lo)};
+}
+inline Bounds whole_between(long lo, long hi) {
+  return Bounds{static_cast<double>(lo), static_cast<double>(hi), false, fmt::format("a whole number in [{}, {}]", lo, hi)};
+}
+
+inline KeySpec number(std::string name, std::string unit, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
+  return KeySpec{std::move(name), KeyKind::number, std::move(unit), std::move(b), {}, r, std::move(what)};
+}
+inline KeySpec integer(std::string name, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
+  return KeySpec{std::move(name), KeyKind::integer, "", std::move(b), {}, r, std::move(what)};
+}
+inline KeySpec vector3(std::string name, std::string unit, Bounds b, std::string what) {
+  return KeySpec{std::move(name), KeyKind::vector3, std::move(unit), std::move(b), {}, OnRestart::refuse, std::move(what)};
+}
+inline KeySpec boolean(std::string name, std::string what) {
+  return KeySpec{std::move(name), KeyKind::boolean, "", Bounds{}, {}, OnRestart::refuse, std::move(what)};
+}
+inline KeySpec choice(std::string name, std::vector<std::string> choices, std::string what) {
+  return KeySpec{std::move(name), KeyKind::choice, "", Bounds{}, std::move(choices), OnRestart::refuse, std::move(what)};
+}
+inline KeySpec text(std::string name, std::string what) {
+  return KeySpec{std::move(name), KeyKind::text, "", Bounds{}, {}, OnRestart::refuse, std::move(what)};
+}
+
+/// The inner schemes' names, for the choices of the keys that pick one.
+inline std::vector<std::string> inner_schemes() {
+  std::vector<std::string> names;
+  for (const evtol::mgfv::InnerScheme s : all_inner_schemes) names.emplace_back(evtol::mgfv::to_string(s));
+  return names;
+}
+
+
+}  // namespace evtol::app::key_builders
