@@ -1,7 +1,7 @@
 # Sourced by scripts/run and scripts/test: installs the Debian 12 packages the build needs when
 # they are missing (as root, with apt-get), or says which ones to install and stops.
 EVTOL_PACKAGES="cmake ninja-build g++ pkg-config libeigen3-dev libsuitesparse-dev libfmt-dev libspdlog-dev
-  libtomlplusplus-dev libcli11-dev libvtk9-dev mpi-default-dev libgmsh-dev catch2 xvfb xauth"
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libvtk9-dev mpi-default-dev libgmsh-dev catch2 xvfb xauth"
 
 evtol_missing_packages() {
   for p in $EVTOL_PACKAGES; do

@@ -8,12 +8,12 @@ configure_file(embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.
 # The app's own plumbing (cases and their keys, output folders, JSON, what `evtol flow` and the
 # coupled flight write, the restart's input check), kept apart so tests can link it. The
 # libraries it composes are evtol::flight, io, grid and fsi (docs/design.md).
-add_library(evtol_app_core STATIC case_file.cpp case_keys.cpp output_dir.cpp json_writer.cpp flight_case_reader.cpp
+add_library(evtol_app_core STATIC case_file.cpp case_keys.cpp output_dir.cpp json_file.cpp flight_case_reader.cpp
   grid_case_reader.cpp cfd_case_reader.cpp propcal_case_reader.cpp flow_output.cpp flow_case.cpp flow_tree_case.cpp
   restart_inputs.cpp flight_flow_series.cpp)
 target_include_directories(evtol_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evtol_app_core PUBLIC evtol::flight evtol::grid evtol::fsi evtol::io evtol::mgfv evtol::sliding
-  tomlplusplus::tomlplusplus fmt::fmt
+  tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::FiltersCore)
 target_compile_features(evtol_app_core PUBLIC cxx_std_20)
 evtol_warnings(evtol_app_core)

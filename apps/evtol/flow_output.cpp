@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <span>
 #include <stdexcept>
 
@@ -26,7 +27,7 @@
 #include <vtkXMLMultiBlockDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include "json_writer.hpp"
+#include "json_file.hpp"
 
 namespace evtol::app::flow {
 
@@ -70,154 +71,150 @@ double relative_change(double start, double end) {
   return start != 0.0 ? (end - start) / std::abs(start) : std::numeric_limits<double>::quiet_NaN();
 }
 
-void write_totals(JsonWriter& j, const Totals& t) {
-  j.begin_object();
-  j.key("mass").value(t.mass);
-  j.key("momentum").array({t.momentum.x(), t.momentum.y(), t.momentum.z()});
-  j.key("energy").value(t.energy);
-  j.end_object();
+ordered_json totals_json(const Totals& t) {
+  ordered_json j;
+  j["mass"] = t.mass;
+  j["momentum"] = xyz(t.momentum);
+  j["energy"] = t.energy;
+  return j;
 }
 
-void write_closure(JsonWriter& j, const char* key, const ClosureWorst& c) {
-  j.key(key).begin_object();
-  j.key("area").value(c.area).key("swept").value(c.swept);
-  j.end_object();
-}
+ordered_json closure_json(const ClosureWorst& c) { return {{"area", c.area}, {"swept", c.swept}}; }
 
 // A tree's domains and its interfaces (one per child): the interface closure errors are the
 // largest over the run of max_f |sum of face f's sub-face normals - its own| / |its area|
 // (the swept part relative to |area|^{3/2}), on the child's side and the parent's.
-void write_tree(JsonWriter& j, const FlowSummary& s) {
-  j.key("domains").begin_array();
+void add_tree(ordered_json& j, const FlowSummary& s) {
+  ordered_json domains = ordered_json::array();
   for (const DomainRecord& d : s.domains) {
-    j.begin_object();
-    j.key("name").value(d.name).key("parent");
-    if (d.parent.empty()) {
-      j.null();
-    } else {
-      j.value(d.parent);
-    }
-    j.key("shape").value(d.shape).key("mesh").value(d.mesh).key("cells").value(d.cells);
-    j.end_object();
+    ordered_json o;
+    o["name"] = d.name;
+    o["parent"] = d.parent.empty() ? ordered_json(nullptr) : ordered_json(d.parent);
+    o["shape"] = d.shape;
+    o["mesh"] = d.mesh;
+    o["cells"] = d.cells;
+    domains.push_back(std::move(o));
   }
-  j.end_array();
-  j.key("interfaces").begin_array();
+  j["domains"] = std::move(domains);
+  ordered_json interfaces = ordered_json::array();
   for (const InterfaceRecord& i : s.interfaces) {
-    j.begin_object();
-    j.key("child").value(i.child).key("parent").value(i.parent).key("steps").value(i.steps);
-    write_closure(j, "closure_error_child_side", i.after_child);
-    write_closure(j, "closure_error_parent_side", i.after_parent);
-    write_closure(j, "closure_error_before_correction_child_side", i.before_child);
-    write_closure(j, "closure_error_before_correction_parent_side", i.before_parent);
-    j.key("sub_faces_min").value(i.sub_faces_min).key("sub_faces_max").value(i.sub_faces_max);
-    j.key("area_child_side").value(i.area_child).key("area_parent_side").value(i.area_parent);
-    j.end_object();
+    ordered_json o;
+    o["child"] = i.child;
+    o["parent"] = i.parent;
+    o["steps"] = i.steps;
+    o["closure_error_child_side"] = closure_json(i.after_child);
+    o["closure_error_parent_side"] = closure_json(i.after_parent);
+    o["closure_error_before_correction_child_side"] = closure_json(i.before_child);
+    o["closure_error_before_correction_parent_side"] = closure_json(i.before_parent);
+    o["sub_faces_min"] = i.sub_faces_min;
+    o["sub_faces_max"] = i.sub_faces_max;
+    o["area_child_side"] = i.area_child;
+    o["area_parent_side"] = i.area_parent;
+    interfaces.push_back(std::move(o));
   }
-  j.end_array();
+  j["interfaces"] = std::move(interfaces);
+}
+
+ordered_json mesh_json(const MeshInfo& m) {
+  ordered_json j;
+  j["generator"] = m.generator;
+  j["cells"] = m.cells;
+  j["nodes"] = m.nodes;
+  j["faces"] = m.faces;
+  j["boundary_faces"] = m.boundary_faces;
+  j["cells_by_type"] = {{"tetra", m.cells_by_type[0]},
+                        {"pyramid", m.cells_by_type[1]},
+                        {"prism", m.cells_by_type[2]},
+                        {"hexa", m.cells_by_type[3]}};
+  j["volume_start"] = m.volume_start;
+  j["volume_end"] = m.volume_end;
+  j["renumbered"] = m.renumbered;
+  j["bandwidth_before"] = m.bandwidth_before;
+  j["bandwidth_after"] = m.bandwidth_after;
+  return j;
+}
+
+ordered_json totals_change_json(const FlowSummary& s) {
+  ordered_json j;
+  j["start"] = totals_json(s.start);
+  j["end"] = totals_json(s.end);
+  ordered_json change;
+  change["mass"] = relative_change(s.start.mass, s.end.mass);
+  // Momentum: the change of each component over |momentum at the start| (null when that is 0).
+  const double p0 = s.start.momentum.norm();
+  const Eigen::Vector3d dp = s.end.momentum - s.start.momentum;
+  change["momentum"] =
+      xyz(p0 > 0.0 ? Eigen::Vector3d(dp / p0) : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  change["energy"] = relative_change(s.start.energy, s.end.energy);
+  j["relative_change"] = std::move(change);
+  j["momentum_change"] = xyz(dp);
+  return j;
+}
+
+ordered_json inner_json(const InnerStatistics& in) {
+  using evtol::mgfv::InnerStop;
+  const auto stops = [&](InnerStop stop) { return in.stops[static_cast<std::size_t>(stop)]; };
+  ordered_json j;
+  j["mean"] = in.mean_iterations();
+  j["max"] = in.max_iterations;
+  j["total"] = in.iterations;
+  j["worst_final_residual"] = in.worst_final_residual;
+  j["worst_residual_drop"] = in.worst_residual_drop;
+  j["stops"] = {{"relative_drop", stops(InnerStop::relative_drop)},
+                {"absolute_floor", stops(InnerStop::absolute_floor)},
+                {"iteration_cap", stops(InnerStop::iteration_cap)}};
+  return j;
+}
+
+ordered_json error_json(const std::optional<ErrorNorms>& e) {
+  if (!e) return nullptr;
+  ordered_json j;
+  j["kind"] = e->kind;
+  j["time"] = e->time;
+  for (const auto& [name, v] : e->values) j[name] = v;
+  return j;
+}
+
+// The walls: the work they did on the gas (the energy change a moving closed box sees beyond
+// the inner residual) and the force on them at the end.
+ordered_json walls_json(const std::vector<WallRecord>& walls) {
+  ordered_json j = ordered_json::object();
+  for (const WallRecord& w : walls) j[w.tag] = {{"kind", w.kind}, {"work", w.work}, {"force_end", xyz(w.force_end)}};
+  return j;
 }
 
 }  // namespace
 
 void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
-  JsonWriter j;
-  j.begin_object();
-  j.key("case").value(s.case_name).key("source").value(s.source);
-  j.key("status").value(s.status);
-  if (!s.message.empty()) j.key("message").value(s.message);
-  if (s.failed_step) j.key("failed_step").value(*s.failed_step);
-
-  const MeshInfo& m = s.mesh;
-  j.key("mesh").begin_object();
-  j.key("generator").value(m.generator);
-  j.key("cells").value(m.cells).key("nodes").value(m.nodes).key("faces").value(m.faces);
-  j.key("boundary_faces").value(m.boundary_faces);
-  j.key("cells_by_type").begin_object();
-  j.key("tetra").value(m.cells_by_type[0]).key("pyramid").value(m.cells_by_type[1]);
-  j.key("prism").value(m.cells_by_type[2]).key("hexa").value(m.cells_by_type[3]);
-  j.end_object();
-  j.key("volume_start").value(m.volume_start).key("volume_end").value(m.volume_end);
-  j.key("renumbered").value(m.renumbered);
-  j.key("bandwidth_before").value(m.bandwidth_before).key("bandwidth_after").value(m.bandwidth_after);
-  j.end_object();
-
-  j.key("cells").value(m.cells);
-  j.key("motion").value(s.motion).key("order").value(s.order).key("limiter").value(s.limiter);
-  j.key("steps").value(s.steps).key("steps_planned").value(s.steps_planned);
-  j.key("dt").value(s.dt).key("end_time").value(s.end_time).key("final_time").value(s.final_time);
-
-  j.key("totals").begin_object();
-  j.key("start");
-  write_totals(j, s.start);
-  j.key("end");
-  write_totals(j, s.end);
-  j.key("relative_change").begin_object();
-  j.key("mass").value(relative_change(s.start.mass, s.end.mass));
-  // Momentum: the change of each component over |momentum at the start| (null when that is 0).
-  const double p0 = s.start.momentum.norm();
-  const Eigen::Vector3d dp = s.end.momentum - s.start.momentum;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  j.key("momentum")
-      .array(p0 > 0.0 ? std::vector<double>{dp.x() / p0, dp.y() / p0, dp.z() / p0}
-                      : std::vector<double>{nan, nan, nan});
-  j.key("energy").value(relative_change(s.start.energy, s.end.energy));
-  j.end_object();
-  j.key("momentum_change").array({dp.x(), dp.y(), dp.z()});
-  j.end_object();
-
+  ordered_json j;
+  j["case"] = s.case_name;
+  j["source"] = s.source;
+  j["status"] = s.status;
+  if (!s.message.empty()) j["message"] = s.message;
+  if (s.failed_step) j["failed_step"] = *s.failed_step;
+  j["mesh"] = mesh_json(s.mesh);
+  j["cells"] = s.mesh.cells;
+  j["motion"] = s.motion;
+  j["order"] = s.order;
+  j["limiter"] = s.limiter;
+  j["steps"] = s.steps;
+  j["steps_planned"] = s.steps_planned;
+  j["dt"] = s.dt;
+  j["end_time"] = s.end_time;
+  j["final_time"] = s.final_time;
+  j["totals"] = totals_change_json(s);
   // The figures a run is judged by, at the top level: a uniform flow's worst deviation over
   // the steps (null unless [exact] kind = "free_stream"), and the totals' change.
-  j.key("max_freestream_deviation");
-  if (s.max_freestream_deviation) {
-    j.value(*s.max_freestream_deviation);
-  } else {
-    j.null();
-  }
-  j.key("mass_relative_change").value(relative_change(s.start.mass, s.end.mass));
-  j.key("energy_relative_change").value(relative_change(s.start.energy, s.end.energy));
-
-  const InnerStatistics& in = s.inner;
-  j.key("inner_iterations").begin_object();
-  j.key("mean").value(in.mean_iterations()).key("max").value(in.max_iterations);
-  j.key("total").value(in.iterations);
-  j.key("worst_final_residual").value(in.worst_final_residual);
-  j.key("worst_residual_drop").value(in.worst_residual_drop);
-  j.key("stops").begin_object();
-  j.key("relative_drop").value(in.stops[static_cast<std::size_t>(evtol::mgfv::InnerStop::relative_drop)]);
-  j.key("absolute_floor").value(in.stops[static_cast<std::size_t>(evtol::mgfv::InnerStop::absolute_floor)]);
-  j.key("iteration_cap").value(in.stops[static_cast<std::size_t>(evtol::mgfv::InnerStop::iteration_cap)]);
-  j.end_object();
-  j.end_object();
-
-  j.key("error");
-  if (s.error) {
-    j.begin_object();
-    j.key("kind").value(s.error->kind).key("time").value(s.error->time);
-    for (const auto& [name, v] : s.error->values) j.key(name).value(v);
-    j.end_object();
-  } else {
-    j.null();
-  }
-
-  // The walls: the work they did on the gas (the energy change a moving closed box sees beyond
-  // the inner residual) and the force on them at the end.
-  j.key("walls").begin_object();
-  for (const WallRecord& w : s.walls) {
-    j.key(w.tag).begin_object();
-    j.key("kind").value(w.kind).key("work").value(w.work);
-    j.key("force_end").array({w.force_end.x(), w.force_end.y(), w.force_end.z()});
-    j.end_object();
-  }
-  j.end_object();
-
-  if (!s.domains.empty()) write_tree(j, s);
-
-  j.key("outputs").begin_object();
-  j.key("flow_files").value(s.flow_files).key("last_saved_step").value(s.last_saved_step);
-  j.key("cells_csv").value(s.cells_csv);
-  j.end_object();
-  j.key("wall_time_s").value(s.wall_time_s);
-  j.end_object();
-  write_text(path, j.str());
+  j["max_freestream_deviation"] = or_null(s.max_freestream_deviation);
+  j["mass_relative_change"] = relative_change(s.start.mass, s.end.mass);
+  j["energy_relative_change"] = relative_change(s.start.energy, s.end.energy);
+  j["inner_iterations"] = inner_json(s.inner);
+  j["error"] = error_json(s.error);
+  j["walls"] = walls_json(s.walls);
+  if (!s.domains.empty()) add_tree(j, s);
+  j["outputs"] = {{"flow_files", s.flow_files}, {"last_saved_step", s.last_saved_step}, {"cells_csv", s.cells_csv}};
+  j["wall_time_s"] = s.wall_time_s;
+  write_json(path, j);
 }
 
 }  // namespace evtol::app::flow

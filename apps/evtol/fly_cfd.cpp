@@ -116,31 +116,9 @@ std::optional<double> wall_per_simulated_s(const fsi::CoupledFlight& f, const Ru
   return run.wall_time_s / flown;
 }
 
-void write_cfd_summary(const std::string& name, const std::string& aero, const fsi::CoupledFlight& f,
-                       const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
-                       const std::filesystem::path& path) {
-  JsonWriter j;
-  j.begin_object();
-  write_flight_summary(j, name, aero, s, p, run.wall_time_s);
-  j.key("status").value(run.status);
-  if (!run.message.empty()) j.key("message").value(run.message);
-  j.key("cells").value(static_cast<long long>(f.cells()));
-  j.key("flow_dt_s").value(f.flow_dt_s());
-  j.key("control_intervals_per_flow_step").value(f.intervals_per_block());
-  j.key("flow_steps_per_control_interval").value(f.steps_per_block());
-  j.key("spinup_steps").value(static_cast<long long>(f.spinup_steps()));
-  j.key("spinup_s").value(static_cast<double>(f.spinup_steps()) * f.flow_dt_s());
-  j.key("flow_steps").value(static_cast<long long>(f.steps_done()));
-  j.key("flow_steps_planned").value(static_cast<long long>(f.total_steps()));
-  j.key("restarted_from_step").value(static_cast<long long>(run.restarted_from));
-  const double simulated = static_cast<double>(f.steps_done()) * f.flow_dt_s();
-  j.key("simulated_s").value(simulated);
-  // The cost of what this run flew: a restarted run replays its first steps from the checkpoint's
-  // records without solving the flow, so they do not count.
-  j.key("simulated_s_this_run").value(flown_s(f, run));
-  j.key("wall_time_s_per_simulated_s");
-  if (const std::optional<double> rate = wall_per_simulated_s(f, run)) j.value(*rate);
-  else j.null();
+// The inner loop over the flow steps: how many iterations and residual evaluations it took and
+// how the steps ended.
+ordered_json inner_json(const fsi::CoupledFlight& f) {
   long long iterations = 0, evaluations = 0;
   int max_iterations = 0, capped = 0, floored = 0;
   double worst_drop = 0.0, worst_final = 0.0;
@@ -161,35 +139,47 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const f
     }
   }
   const auto steps = static_cast<double>(std::max<std::size_t>(1, f.records().size()));
-  j.key("inner").begin_object();
-  j.key("mean_iterations").value(static_cast<double>(iterations) / steps);
-  j.key("max_iterations").value(max_iterations);
-  j.key("scheme").value(evtol::mgfv::to_string(f.settings().inner.scheme));
-  j.key("mean_residual_evaluations").value(static_cast<double>(evaluations) / steps);
-  j.key("steps_at_iteration_cap").value(capped);
-  j.key("steps_at_absolute_floor").value(floored);
-  j.key("worst_residual_drop").value(worst_drop);
-  j.key("worst_residual_drop_at_iteration_cap");
-  if (worst_capped_drop) j.value(*worst_capped_drop);
-  else j.null();
-  j.key("worst_final_residual").value(worst_final);
-  j.end_object();
-  j.key("ground_footprint_speed_mps").value(f.settings().footprint_speed_mps);
-  j.key("ground_footprint_max_m").value(max_footprint(f.records()));
-  const std::optional<double> steady = steady_footprint(f.history(), s);
-  j.key("ground_footprint_steady_m");
-  if (steady) j.value(*steady);
-  else j.null();
-  j.key("flow_files").value(run.flow_files);
-  j.key("grid").value(run.grid_dir.string());
-  j.key("last_checkpoint");
-  if (run.last_checkpoint) j.value(run.last_checkpoint->string());
-  else j.null();
-  j.end_object();
-  std::ofstream out(path);
-  out << j.str();
-  out.flush();  // a write that fails may only show when the buffer goes to disk
-  if (!out) throw std::runtime_error("could not write " + path.string());
+  ordered_json j;
+  j["mean_iterations"] = static_cast<double>(iterations) / steps;
+  j["max_iterations"] = max_iterations;
+  j["scheme"] = evtol::mgfv::to_string(f.settings().inner.scheme);
+  j["mean_residual_evaluations"] = static_cast<double>(evaluations) / steps;
+  j["steps_at_iteration_cap"] = capped;
+  j["steps_at_absolute_floor"] = floored;
+  j["worst_residual_drop"] = worst_drop;
+  j["worst_residual_drop_at_iteration_cap"] = or_null(worst_capped_drop);
+  j["worst_final_residual"] = worst_final;
+  return j;
+}
+
+void write_cfd_summary(const std::string& name, const std::string& aero, const fsi::CoupledFlight& f,
+                       const flight::FlightSummary& s, const flight::PreparedFlight& p, const RunRecord& run,
+                       const std::filesystem::path& path) {
+  ordered_json j = flight_summary_json(name, aero, s, p, run.wall_time_s);
+  j["status"] = run.status;
+  if (!run.message.empty()) j["message"] = run.message;
+  j["cells"] = f.cells();
+  j["flow_dt_s"] = f.flow_dt_s();
+  j["control_intervals_per_flow_step"] = f.intervals_per_block();
+  j["flow_steps_per_control_interval"] = f.steps_per_block();
+  j["spinup_steps"] = f.spinup_steps();
+  j["spinup_s"] = static_cast<double>(f.spinup_steps()) * f.flow_dt_s();
+  j["flow_steps"] = f.steps_done();
+  j["flow_steps_planned"] = f.total_steps();
+  j["restarted_from_step"] = run.restarted_from;
+  j["simulated_s"] = static_cast<double>(f.steps_done()) * f.flow_dt_s();
+  // The cost of what this run flew: a restarted run replays its first steps from the checkpoint's
+  // records without solving the flow, so they do not count.
+  j["simulated_s_this_run"] = flown_s(f, run);
+  j["wall_time_s_per_simulated_s"] = or_null(wall_per_simulated_s(f, run));
+  j["inner"] = inner_json(f);
+  j["ground_footprint_speed_mps"] = f.settings().footprint_speed_mps;
+  j["ground_footprint_max_m"] = max_footprint(f.records());
+  j["ground_footprint_steady_m"] = or_null(steady_footprint(f.history(), s));
+  j["flow_files"] = run.flow_files;
+  j["grid"] = run.grid_dir.string();
+  j["last_checkpoint"] = run.last_checkpoint ? ordered_json(run.last_checkpoint->string()) : ordered_json(nullptr);
+  write_json(path, j);
 }
 
 // The flow field of the current pose in SI (one multiblock file per saved step, a block per

@@ -13,10 +13,9 @@
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
-#include "fly_outputs.hpp"
 #include "flight/flight_summary.hpp"
 #include "flight_case_reader.hpp"
-#include "json_writer.hpp"
+#include "fly_outputs.hpp"
 #include "output_dir.hpp"
 #include "rigid/euler_angles.hpp"
 
@@ -138,65 +137,49 @@ void write_history(const std::vector<flight::FlightSample>& history, double star
   if (!out) throw std::runtime_error("could not write " + path.string());
 }
 
-namespace {
-
-template <class T>
-void optional_value(JsonWriter& j, const char* key, const std::optional<T>& v) {
-  j.key(key);
-  if (v) j.value(*v);
-  else j.null();
-}
-
-}  // namespace
-
-void write_flight_summary(JsonWriter& j, const std::string& name, const std::string& aero, const flight::FlightSummary& s,
-                          const flight::PreparedFlight& prepared, double wall_time_s) {
+ordered_json flight_summary_json(const std::string& name, const std::string& aero, const flight::FlightSummary& s,
+                                 const flight::PreparedFlight& prepared, double wall_time_s) {
   const auto& m = prepared.mass;
-  j.key("case").value(name).key("aero").value(aero);
-  j.key("target_altitude_m").value(s.target_altitude_m);
-  j.key("max_altitude_m").value(s.max_altitude_m);
-  j.key("altitude_overshoot_m").value(s.altitude_overshoot_m);
-  optional_value(j, "time_to_target_s", s.time_to_target_s);
-  j.key("max_climb_rate_mps").value(s.max_climb_rate_mps);
-  optional_value(j, "climb_plateau_max_error_fraction", s.climb_plateau_max_error_fraction);
-  optional_value(j, "yaw_start_s", s.yaw_start_s);
-  optional_value(j, "yaw_start_altitude_m", s.yaw_start_altitude_m);
-  j.key("max_yaw_rate_radps").value(s.max_yaw_rate_radps);
-  j.key("final_yaw_rate_radps").value(s.final_yaw_rate_radps);
-  optional_value(j, "yaw_rate_rise_s", s.yaw_rate_rise_s);
-  optional_value(j, "yaw_rate_settled_radps", s.yaw_rate_settled_radps);
-  j.key("max_abs_roll_deg").value(s.max_abs_roll_deg);
-  j.key("max_abs_pitch_deg").value(s.max_abs_pitch_deg);
-  optional_value(j, "throttle_climb_to_hover", s.throttle_climb_to_hover);
-  optional_value(j, "rudder_spinup_to_steady", s.rudder_spinup_to_steady);
-  j.key("max_unallocated_rudder_radps").value(s.max_unallocated_rudder_radps);
-  j.key("hover_omega_radps").value(s.hover_omega_radps);
-  j.key("steps").value(static_cast<long long>(s.steps));
-  j.key("wall_time_s").value(wall_time_s);
-  j.key("mass_kg").value(m.model.mass());
-  j.key("inertia_kgm2").begin_array();
-  for (int r = 0; r < 3; ++r) j.array({m.model.inertia()(r, 0), m.model.inertia()(r, 1), m.model.inertia()(r, 2)});
-  j.end_array();
-  j.key("centre_of_mass_m").array({m.centre_of_mass_m.x(), m.centre_of_mass_m.y(), m.centre_of_mass_m.z()});
-  j.key("rotor_inertia_kgm2").value(m.rotor_inertia_kgm2);
+  ordered_json j;
+  j["case"] = name;
+  j["aero"] = aero;
+  j["target_altitude_m"] = s.target_altitude_m;
+  j["max_altitude_m"] = s.max_altitude_m;
+  j["altitude_overshoot_m"] = s.altitude_overshoot_m;
+  j["time_to_target_s"] = or_null(s.time_to_target_s);
+  j["max_climb_rate_mps"] = s.max_climb_rate_mps;
+  j["climb_plateau_max_error_fraction"] = or_null(s.climb_plateau_max_error_fraction);
+  j["yaw_start_s"] = or_null(s.yaw_start_s);
+  j["yaw_start_altitude_m"] = or_null(s.yaw_start_altitude_m);
+  j["max_yaw_rate_radps"] = s.max_yaw_rate_radps;
+  j["final_yaw_rate_radps"] = s.final_yaw_rate_radps;
+  j["yaw_rate_rise_s"] = or_null(s.yaw_rate_rise_s);
+  j["yaw_rate_settled_radps"] = or_null(s.yaw_rate_settled_radps);
+  j["max_abs_roll_deg"] = s.max_abs_roll_deg;
+  j["max_abs_pitch_deg"] = s.max_abs_pitch_deg;
+  j["throttle_climb_to_hover"] = or_null(s.throttle_climb_to_hover);
+  j["rudder_spinup_to_steady"] = or_null(s.rudder_spinup_to_steady);
+  j["max_unallocated_rudder_radps"] = s.max_unallocated_rudder_radps;
+  j["hover_omega_radps"] = s.hover_omega_radps;
+  j["steps"] = s.steps;
+  j["wall_time_s"] = wall_time_s;
+  j["mass_kg"] = m.model.mass();
+  ordered_json inertia = ordered_json::array();
+  for (int r = 0; r < 3; ++r) inertia.push_back(xyz(m.model.inertia().row(r).transpose()));
+  j["inertia_kgm2"] = std::move(inertia);
+  j["centre_of_mass_m"] = xyz(m.centre_of_mass_m);
+  j["rotor_inertia_kgm2"] = m.rotor_inertia_kgm2;
   const auto& g = prepared.settings.controller.gains;
-  j.key("gains").begin_object();
-  j.key("throttle").array({g.throttle.kp, g.throttle.kd}).key("aileron").array({g.aileron.kp, g.aileron.kd});
-  j.key("rudder").array({g.rudder.kp, g.rudder.kd}).key("elevator").array({g.elevator.kp, g.elevator.kd});
-  j.end_object();
+  const auto pd = [](const auto& gains) { return ordered_json::array({gains.kp, gains.kd}); };
+  j["gains"] = {
+      {"throttle", pd(g.throttle)}, {"aileron", pd(g.aileron)}, {"rudder", pd(g.rudder)}, {"elevator", pd(g.elevator)}};
+  return j;
 }
 
 namespace {
 
 void write_summary(const FlownCase& f, const std::string& aero, const std::filesystem::path& path) {
-  JsonWriter j;
-  j.begin_object();
-  write_flight_summary(j, f.name, aero, f.summary, f.prepared, f.wall_time_s);
-  j.end_object();
-  std::ofstream out(path);
-  out << j.str();
-  out.flush();  // a write that fails may only show when the buffer goes to disk
-  if (!out) throw std::runtime_error("could not write " + path.string());
+  write_json(path, flight_summary_json(f.name, aero, f.summary, f.prepared, f.wall_time_s));
 }
 
 Series series(const NamedHistory& f, double (*pick)(const flight::FlightSample&)) {

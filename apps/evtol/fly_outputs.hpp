@@ -11,7 +11,7 @@
 
 #include "flight/flight_case.hpp"
 #include "flight/flight_summary.hpp"
-#include "json_writer.hpp"
+#include "json_file.hpp"
 #include "output_dir.hpp"
 
 namespace evtol::app {
@@ -26,9 +26,10 @@ struct HistoryColumns {
 void write_history(const std::vector<flight::FlightSample>& history, double start_clearance_m,
                    const std::filesystem::path& path, const HistoryColumns& extra = {});
 
-/// The flight's keys of summary.json, into an open object.
-void write_flight_summary(JsonWriter& j, const std::string& name, const std::string& aero,
-                          const flight::FlightSummary& s, const flight::PreparedFlight& prepared, double wall_time_s);
+/// The flight's keys of summary.json, first in the file; a CFD flight adds its own after them.
+[[nodiscard]] ordered_json flight_summary_json(const std::string& name, const std::string& aero,
+                                               const flight::FlightSummary& s, const flight::PreparedFlight& prepared,
+                                               double wall_time_s);
 
 struct NamedHistory {
   std::string name;

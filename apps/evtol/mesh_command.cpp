@@ -15,15 +15,15 @@
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "flight_case_reader.hpp"
-#include "io/gmsh_mesh_reader.hpp"
 #include "grid/aircraft_grid.hpp"
 #include "grid/blade_geometry.hpp"
 #include "grid/grid_layout.hpp"
 #include "grid/grid_metrics.hpp"
 #include "grid/grid_presets.hpp"
-#include "surface_picture.hpp"
-#include "json_writer.hpp"
+#include "io/gmsh_mesh_reader.hpp"
+#include "json_file.hpp"
 #include "output_dir.hpp"
+#include "surface_picture.hpp"
 
 namespace evtol::app {
 namespace {
@@ -41,96 +41,116 @@ bool is_wall(const std::string& tag) {
 
 std::string interface_tag_in_parent(int domain) { return "interface_" + grid::domain_name(domain); }
 
-void vec(JsonWriter& j, const char* key, const Eigen::Vector3d& v) { j.key(key).array({v.x(), v.y(), v.z()}); }
-
-void write_domain(JsonWriter& j, int d, const grid::GridLayout& g, const DomainResult& r,
-                  const std::filesystem::path& dir) {
-  j.begin_object();
-  j.key("name").value(r.file.name);
-  j.key("file").value(std::filesystem::relative(r.file.file, dir).generic_string());
-  const int parent = grid::parent_of(d);
-  j.key("parent");
-  if (parent < 0) j.null();
-  else j.value(grid::domain_name(parent));
+// The domain's shape: the outer domain's ground plane, the body's sphere, a cylinder otherwise.
+void add_shape(ordered_json& j, int d, const grid::GridLayout& g) {
   if (d == grid::kOuter) {
-    j.key("shape").value("outer");
-    vec(j, "centre_m", g.outer.centre);
-    j.key("axis").null();
-    j.key("radius_m").value(g.outer.radius);
-    j.key("height_m").null();
-    j.key("ground_y_m").value(0.0);
+    j["shape"] = "outer";
+    j["centre_m"] = xyz(g.outer.centre);
+    j["axis"] = nullptr;
+    j["radius_m"] = g.outer.radius;
+    j["height_m"] = nullptr;
+    j["ground_y_m"] = 0.0;
   } else if (d == grid::kBody) {
-    j.key("shape").value("sphere");
-    vec(j, "centre_m", g.body.centre);
-    vec(j, "axis", Eigen::Vector3d::UnitY());  // yaw, the rotation the flight turns it by most
-    j.key("radius_m").value(g.body.radius);
-    j.key("height_m").null();
+    j["shape"] = "sphere";
+    j["centre_m"] = xyz(g.body.centre);
+    j["axis"] = xyz(Eigen::Vector3d::UnitY());  // yaw, the rotation the flight turns it by most
+    j["radius_m"] = g.body.radius;
+    j["height_m"] = nullptr;
   } else {
     const grid::CylinderShape& c = d == grid::kMiddle ? g.middle : g.props[static_cast<std::size_t>(d - grid::kFirstProp)];
-    j.key("shape").value("cylinder");
-    vec(j, "centre_m", c.centre);
+    j["shape"] = "cylinder";
+    j["centre_m"] = xyz(c.centre);
     // The middle domain turns about +z to lift the body; a rotor about its spin axis.
-    vec(j, "axis", d == grid::kMiddle ? c.axis : grid::spin_axis(d - grid::kFirstProp + 1));
-    j.key("radius_m").value(c.radius);
-    j.key("height_m").value(c.height);
+    j["axis"] = xyz(d == grid::kMiddle ? c.axis : grid::spin_axis(d - grid::kFirstProp + 1));
+    j["radius_m"] = c.radius;
+    j["height_m"] = c.height;
   }
-  j.key("cells").value(r.file.cells);
-  j.key("nodes").value(r.file.nodes);
-  j.key("interface_tag_in_parent");
-  if (parent < 0) j.null();
-  else j.value(interface_tag_in_parent(d));
-  j.key("interface_tag_in_self");
-  if (parent < 0) j.null();
-  else j.value("interface_parent");
-  j.key("walls").begin_array();
+}
+
+ordered_json domain_json(int d, const grid::GridLayout& g, const DomainResult& r, const std::filesystem::path& dir) {
+  ordered_json j;
+  j["name"] = r.file.name;
+  j["file"] = std::filesystem::relative(r.file.file, dir).generic_string();
+  const int parent = grid::parent_of(d);
+  const bool root = parent < 0;
+  j["parent"] = root ? ordered_json(nullptr) : ordered_json(grid::domain_name(parent));
+  add_shape(j, d, g);
+  j["cells"] = r.file.cells;
+  j["nodes"] = r.file.nodes;
+  j["interface_tag_in_parent"] = root ? ordered_json(nullptr) : ordered_json(interface_tag_in_parent(d));
+  j["interface_tag_in_self"] = root ? ordered_json(nullptr) : ordered_json("interface_parent");
+  ordered_json walls = ordered_json::array();
   for (const std::string& t : r.file.tags) {
-    if (is_wall(t)) j.value(t);
+    if (is_wall(t)) walls.push_back(t);
   }
-  j.end_array();
-  j.key("tags").begin_array();
-  for (const std::string& t : r.file.tags) j.value(t);
-  j.end_array();
-  j.key("tag_area_m2").begin_object();
-  for (const auto& [t, a] : r.metrics.tag_area_m2) j.key(t).value(a);
-  j.end_object();
-  j.key("smallest_cell_m").value(r.metrics.smallest_cell_m);
-  j.key("shortest_edge_m").value(r.metrics.shortest_edge_m);
-  j.key("min_volume_m3").value(r.metrics.check.min_volume);
-  j.key("worst_quality").value(r.metrics.worst_quality);
-  j.key("mesh_volume_m3").value(r.metrics.check.total_volume);
-  j.key("cad_volume_m3").value(r.file.fluid_volume_m3);
-  j.end_object();
+  j["walls"] = std::move(walls);
+  j["tags"] = r.file.tags;
+  ordered_json areas = ordered_json::object();
+  for (const auto& [t, a] : r.metrics.tag_area_m2) areas[t] = a;
+  j["tag_area_m2"] = std::move(areas);
+  j["smallest_cell_m"] = r.metrics.smallest_cell_m;
+  j["shortest_edge_m"] = r.metrics.shortest_edge_m;
+  j["min_volume_m3"] = r.metrics.check.min_volume;
+  j["worst_quality"] = r.metrics.worst_quality;
+  j["mesh_volume_m3"] = r.metrics.check.total_volume;
+  j["cad_volume_m3"] = r.file.fluid_volume_m3;
+  return j;
 }
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
 
-void write_placement(JsonWriter& j, const grid::GridLayout& g) {
+ordered_json placement_json(const grid::GridLayout& g) {
   const grid::Placement& p = g.placement;
-  j.key("placement").begin_object();
-  j.key("middle_axis_height_m").value(p.middle_axis_height_m);
-  vec(j, "middle_axis_point_m", g.middle.centre);
-  vec(j, "middle_axis", g.middle.axis);
-  j.key("body_offset_from_axis_m").value(p.offset_m);
-  j.key("start_angle_deg").value(p.start_angle_rad * kDeg);
-  j.key("start_ground_clearance_m").value(p.start_clearance_m);
-  vec(j, "body_centre_m", g.body.centre);
-  vec(j, "centre_of_mass_m", g.centre_of_mass);
-  j.key("body_centre_above_centre_of_mass_m").value(p.body_centre_above_com_m);
-  j.key("achievable_climb_m").value(p.max_climb_m);
-  j.key("required_climb_m").value(p.required_climb_m);
-  j.key("angle_at_required_climb_deg").value(p.angle_at_required_climb_rad * kDeg);
-  j.key("horizontal_shift_at_required_climb_m").value(p.horizontal_shift_at_required_climb_m);
-  j.key("sink_margin_m").value(p.sink_margin_m);
-  j.key("max_turn_rate_from_rest_radps").value(p.max_turn_rate_radps);
-  j.key("turn_rate_at_start_at_full_climb_speed_radps").value(p.turn_rate_at_start_full_speed_radps);
-  j.key("ground_gap_m").value(p.ground_gap_m);
-  j.key("body_to_middle_gap_m").value(p.body_to_middle_gap_m);
-  j.key("aircraft_to_body_gap_m").value(p.aircraft_to_body_gap_m);
-  j.key("middle_to_outer_gap_m").value(p.middle_to_outer_gap_m);
-  j.key("lift").value("turning the middle domain by dphi about +z lifts the body by r (cos phi0 - cos(phi0 + dphi)) "
-                      "and moves it by r (sin(phi0 + dphi) - sin phi0) along +x, which a shift of the whole grid "
-                      "along -x takes back");
-  j.end_object();
+  ordered_json j;
+  j["middle_axis_height_m"] = p.middle_axis_height_m;
+  j["middle_axis_point_m"] = xyz(g.middle.centre);
+  j["middle_axis"] = xyz(g.middle.axis);
+  j["body_offset_from_axis_m"] = p.offset_m;
+  j["start_angle_deg"] = p.start_angle_rad * kDeg;
+  j["start_ground_clearance_m"] = p.start_clearance_m;
+  j["body_centre_m"] = xyz(g.body.centre);
+  j["centre_of_mass_m"] = xyz(g.centre_of_mass);
+  j["body_centre_above_centre_of_mass_m"] = p.body_centre_above_com_m;
+  j["achievable_climb_m"] = p.max_climb_m;
+  j["required_climb_m"] = p.required_climb_m;
+  j["angle_at_required_climb_deg"] = p.angle_at_required_climb_rad * kDeg;
+  j["horizontal_shift_at_required_climb_m"] = p.horizontal_shift_at_required_climb_m;
+  j["sink_margin_m"] = p.sink_margin_m;
+  j["max_turn_rate_from_rest_radps"] = p.max_turn_rate_radps;
+  j["turn_rate_at_start_at_full_climb_speed_radps"] = p.turn_rate_at_start_full_speed_radps;
+  j["ground_gap_m"] = p.ground_gap_m;
+  j["body_to_middle_gap_m"] = p.body_to_middle_gap_m;
+  j["aircraft_to_body_gap_m"] = p.aircraft_to_body_gap_m;
+  j["middle_to_outer_gap_m"] = p.middle_to_outer_gap_m;
+  j["lift"] =
+      "turning the middle domain by dphi about +z lifts the body by r (cos phi0 - cos(phi0 + dphi)) "
+      "and moves it by r (sin(phi0 + dphi) - sin phi0) along +x, which a shift of the whole grid "
+      "along -x takes back";
+  return j;
+}
+
+// Each interface's two sides, which must have the same area for the fluxes to close.
+ordered_json interfaces_json(const std::array<DomainResult, grid::kDomainCount>& results) {
+  ordered_json interfaces = ordered_json::array();
+  for (int d = grid::kMiddle; d < grid::kDomainCount; ++d) {
+    const auto& child = results[static_cast<std::size_t>(d)];
+    const auto& parent = results[static_cast<std::size_t>(grid::parent_of(d))];
+    const std::string tag = interface_tag_in_parent(d);
+    const auto pa = parent.metrics.tag_area_m2.find(tag);
+    const auto ca = child.metrics.tag_area_m2.find("interface_parent");
+    const double a_parent = pa == parent.metrics.tag_area_m2.end() ? 0.0 : pa->second;
+    const double a_child = ca == child.metrics.tag_area_m2.end() ? 0.0 : ca->second;
+    ordered_json j;
+    j["parent"] = parent.file.name;
+    j["child"] = child.file.name;
+    j["tag_in_parent"] = tag;
+    j["tag_in_child"] = "interface_parent";
+    j["area_parent_side_m2"] = a_parent;
+    j["area_child_side_m2"] = a_child;
+    j["relative_difference"] = std::abs(a_parent - a_child) / std::max(a_parent, a_child);
+    interfaces.push_back(std::move(j));
+  }
+  return interfaces;
 }
 
 }  // namespace
@@ -197,64 +217,46 @@ int run_mesh(const MeshOptions& options) {
     if (r.metrics.worst_quality < results[static_cast<std::size_t>(worst)].metrics.worst_quality) worst = d;
   }
 
-  JsonWriter j;
-  j.begin_object();
-  j.key("case").value(c.source());
-  j.key("preset").value(options.preset).key("aero").value(options.aero);
-  j.key("length_scale_m").value(layout.length_scale_m);
-  j.key("cells").begin_object();
-  for (const auto& r : results) j.key(r.file.name).value(r.file.cells);
-  j.key("total").value(total);
-  j.end_object();
-  j.key("smallest_cell_m").value(results[static_cast<std::size_t>(smallest)].metrics.smallest_cell_m);
-  j.key("smallest_cell_L").value(results[static_cast<std::size_t>(smallest)].metrics.smallest_cell_m / layout.length_scale_m);
-  j.key("smallest_cell_domain").value(results[static_cast<std::size_t>(smallest)].file.name);
-  j.key("smallest_cell_definition").value("the smallest mean edge length of a cell");
-  j.key("worst_quality").value(results[static_cast<std::size_t>(worst)].metrics.worst_quality);
-  j.key("worst_quality_domain").value(results[static_cast<std::size_t>(worst)].file.name);
-  j.key("worst_quality_definition").value("mean ratio 12 (3 V)^(2/3) / sum of squared edges: 1 regular, 0 flat");
-  j.key("interfaces").begin_array();
-  for (int d = grid::kMiddle; d < grid::kDomainCount; ++d) {
-    const auto& child = results[static_cast<std::size_t>(d)];
-    const auto& parent = results[static_cast<std::size_t>(grid::parent_of(d))];
-    const std::string tag = interface_tag_in_parent(d);
-    const auto pa = parent.metrics.tag_area_m2.find(tag);
-    const auto ca = child.metrics.tag_area_m2.find("interface_parent");
-    const double a_parent = pa == parent.metrics.tag_area_m2.end() ? 0.0 : pa->second;
-    const double a_child = ca == child.metrics.tag_area_m2.end() ? 0.0 : ca->second;
-    j.begin_object();
-    j.key("parent").value(parent.file.name).key("child").value(child.file.name);
-    j.key("tag_in_parent").value(tag).key("tag_in_child").value("interface_parent");
-    j.key("area_parent_side_m2").value(a_parent).key("area_child_side_m2").value(a_child);
-    j.key("relative_difference").value(std::abs(a_parent - a_child) / std::max(a_parent, a_child));
-    j.end_object();
+  ordered_json j;
+  j["case"] = c.source();
+  j["preset"] = options.preset;
+  j["aero"] = options.aero;
+  j["length_scale_m"] = layout.length_scale_m;
+  ordered_json cells;
+  for (const auto& r : results) cells[r.file.name] = r.file.cells;
+  cells["total"] = total;
+  j["cells"] = std::move(cells);
+  const DomainResult& small = results[static_cast<std::size_t>(smallest)];
+  const DomainResult& poor = results[static_cast<std::size_t>(worst)];
+  j["smallest_cell_m"] = small.metrics.smallest_cell_m;
+  j["smallest_cell_L"] = small.metrics.smallest_cell_m / layout.length_scale_m;
+  j["smallest_cell_domain"] = small.file.name;
+  j["smallest_cell_definition"] = "the smallest mean edge length of a cell";
+  j["worst_quality"] = poor.metrics.worst_quality;
+  j["worst_quality_domain"] = poor.file.name;
+  j["worst_quality_definition"] = "mean ratio 12 (3 V)^(2/3) / sum of squared edges: 1 regular, 0 flat";
+  j["interfaces"] = interfaces_json(results);
+  ordered_json domains = ordered_json::array();
+  const std::filesystem::path report = out.file("mesh_report.json");
+  const std::filesystem::path root = report.parent_path();  // files are named relative to it
+  for (int d = 0; d < grid::kDomainCount; ++d) {
+    domains.push_back(domain_json(d, layout, results[static_cast<std::size_t>(d)], root));
   }
-  j.end_array();
-  j.key("domains").begin_array();
-  const std::filesystem::path root = out.file("mesh_report.json").parent_path();  // files are named relative to it
-  for (int d = 0; d < grid::kDomainCount; ++d) write_domain(j, d, layout, results[static_cast<std::size_t>(d)], root);
-  j.end_array();
-  write_placement(j, layout);
-  j.key("aircraft").begin_object();
-  j.key("solid_volume_m3").value(build.aircraft_volume_m3);
-  vec(j, "geometry_to_world_m", layout.geometry_to_world);
-  j.end_object();
-  j.key("table2_cells").begin_object();
-  j.key("outer").value(grid::Table2::outer).key("middle").value(grid::Table2::middle);
-  j.key("body").value(grid::Table2::body).key("each_propeller").value(grid::Table2::propeller);
-  j.end_object();
+  j["domains"] = std::move(domains);
+  j["placement"] = placement_json(layout);
+  j["aircraft"] = {{"solid_volume_m3", build.aircraft_volume_m3},
+                   {"geometry_to_world_m", xyz(layout.geometry_to_world)}};
+  j["table2_cells"] = {{"outer", grid::Table2::outer},
+                       {"middle", grid::Table2::middle},
+                       {"body", grid::Table2::body},
+                       {"each_propeller", grid::Table2::propeller}};
   const double total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  j.key("seconds").begin_object();
-  j.key("geometry").value(build.geometry_seconds).key("mesh").value(build.mesh_seconds);
-  j.key("write").value(build.write_seconds).key("read_and_check").value(check_seconds);
-  j.key("total").value(total_seconds);
-  j.end_object();
-  j.end_object();
-  {
-    std::ofstream f(out.file("mesh_report.json"));
-    f << j.str() << '\n';
-    if (!f.flush()) throw std::runtime_error("could not write mesh_report.json");
-  }
+  j["seconds"] = {{"geometry", build.geometry_seconds},
+                  {"mesh", build.mesh_seconds},
+                  {"write", build.write_seconds},
+                  {"read_and_check", check_seconds},
+                  {"total", total_seconds}};
+  write_json(report, j);
 
   grid::PictureView view;
   view.aircraft_centre = layout.centre_of_mass;

@@ -16,19 +16,19 @@
 
 #include "case_file.hpp"
 #include "case_layout.hpp"
-#include "fsi/coupled_flight.hpp"
-#include "fsi/propeller_test.hpp"
 #include "commands.hpp"
-#include "display_check.hpp"
 #include "control/propeller_law.hpp"
+#include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
 #include "flight_case_reader.hpp"
 #include "flow_output.hpp"
+#include "fsi/coupled_flight.hpp"
+#include "fsi/propeller_test.hpp"
 #include "grid/blade_geometry.hpp"
 #include "grid/grid_presets.hpp"
 #include "grid/propeller_grid.hpp"
-#include "json_writer.hpp"
+#include "json_file.hpp"
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/flow_error.hpp"
 #include "output_dir.hpp"
@@ -47,6 +47,28 @@ struct RunSummary {
   double figure_of_merit = 0.0;  // T^1.5 / (sqrt(2 rho A_disk) Q w): ideal over actual power
   double induced_mps = 0.0;      // momentum theory's sqrt(T / (2 rho A_disk))
 };
+
+// One speed's run in propcal.json: the loads, their coefficients and how settled they were.
+ordered_json run_json(const RunSummary& run, double rotor_radius_m, double speed_scale_mps) {
+  const fsi::SpeedResult& r = run.result;
+  const double w2 = r.omega_radps * r.omega_radps;
+  ordered_json j;
+  j["speed_ratio"] = run.ratio;
+  j["omega_radps"] = r.omega_radps;
+  j["tip_mach"] = r.omega_radps * rotor_radius_m / speed_scale_mps;
+  j["flow_dt_s"] = r.dt_s;
+  j["flow_steps"] = r.steps.size();
+  j["thrust_N"] = r.thrust_N;
+  j["torque_Nm"] = r.torque_Nm;
+  j["thrust_coeff_Ns2"] = r.thrust_N / w2;
+  j["torque_coeff_Nms2"] = r.torque_Nm / w2;
+  j["thrust_change_last_revolution"] = r.thrust_change;
+  j["torque_change_last_revolution"] = r.torque_change;
+  j["figure_of_merit"] = run.figure_of_merit;
+  j["momentum_theory_induced_mps"] = run.induced_mps;
+  j["wall_time_s"] = r.wall_s;
+  return j;
+}
 
 void write_steps_csv(const std::filesystem::path& path, const std::vector<RunSummary>& runs) {
   fmt::memory_buffer b;
@@ -190,66 +212,43 @@ int run_propcal(const PropcalOptions& options) {
   write_steps_csv(out.file("propcal_steps.csv"), runs);
   if (display.drawing()) write_figure(out.file("propcal.png"), runs);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  JsonWriter j;
-  j.begin_object();
-  j.key("case").value(c.source());
-  j.key("preset").value(options.preset);
-  j.key("cells").begin_object();
-  j.key("farfield").value(grid.far_field_file.cells).key("prop").value(grid.prop_file.cells);
-  j.key("total").value(static_cast<long long>(test.cells()));
-  j.end_object();
-  j.key("rotor_radius_m").value(layout.geometry.rotor.radius_m);
-  j.key("far_field").begin_object();
-  j.key("radius_m").value(grid.far_field.radius).key("height_m").value(grid.far_field.height);
-  j.key("radius_R").value(pc.far_field.radius_R).key("above_R").value(pc.far_field.above_R);
-  j.key("below_R").value(pc.far_field.below_R);
-  j.end_object();
-  j.key("hover_omega_radps").value(hover);
-  j.key("rotor_turn_deg").value(ts.rotor_turn_deg).key("revolutions").value(ts.revolutions);
-  j.key("spinup_revolutions").value(ts.spinup_revolutions).key("average_revolutions").value(ts.average_revolutions);
-  j.key("runs").begin_array();
-  for (const RunSummary& run : runs) {
-    const fsi::SpeedResult& r = run.result;
-    const double w2 = r.omega_radps * r.omega_radps;
-    j.begin_object();
-    j.key("speed_ratio").value(run.ratio).key("omega_radps").value(r.omega_radps);
-    j.key("tip_mach").value(r.omega_radps * layout.geometry.rotor.radius_m / cs.units.speed_mps);
-    j.key("flow_dt_s").value(r.dt_s).key("flow_steps").value(static_cast<long long>(r.steps.size()));
-    j.key("thrust_N").value(r.thrust_N).key("torque_Nm").value(r.torque_Nm);
-    j.key("thrust_coeff_Ns2").value(r.thrust_N / w2).key("torque_coeff_Nms2").value(r.torque_Nm / w2);
-    j.key("thrust_change_last_revolution").value(r.thrust_change);
-    j.key("torque_change_last_revolution").value(r.torque_change);
-    j.key("figure_of_merit").value(run.figure_of_merit);
-    j.key("momentum_theory_induced_mps").value(run.induced_mps);
-    j.key("wall_time_s").value(r.wall_s);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("fit").begin_object();
-  j.key("thrust_coeff_Ns2").value(fit.thrust_coeff_Ns2).key("torque_coeff_Nms2").value(fit.torque_coeff_Nms2);
-  j.key("thrust_coeff").value(fit.thrust_coeff).key("torque_coeff").value(fit.torque_coeff);
-  j.key("thrust_worst_deviation").value(fit.thrust_worst_deviation);
-  j.key("torque_worst_deviation").value(fit.torque_worst_deviation);
-  j.end_object();
-  j.key("paper").begin_object();
-  j.key("thrust_coeff").value(kPaperA).key("torque_coeff").value(kPaperB);
-  j.key("thrust_coeff_Ns2").value(kPaperA * rho * std::pow(cs.units.length_m, 4));
-  j.key("torque_coeff_Nms2").value(kPaperB * rho * std::pow(cs.units.length_m, 5));
-  j.end_object();
-  j.key("case_law").begin_object();
-  j.key("thrust_coeff_Ns2").value(m.flight.law.thrust_coeff).key("torque_coeff_Nms2").value(m.flight.law.torque_coeff);
-  j.end_object();
-  j.key("definitions").value("thrust: the blades' pressure force along the rotor axis (up); torque: the moment about "
-                             "the rotor centre the motor supplies against the air; coefficients nondimensional as the "
-                             "paper's: A / (rho L^4), B / (rho L^5) with w in rad/s; figure of merit T^1.5 / "
-                             "(sqrt(2 rho pi R^2) Q w)");
-  j.key("wall_time_s").value(wall);
-  j.end_object();
-  {
-    std::ofstream f(out.file("propcal.json"));
-    f << j.str() << '\n';
-    if (!f.flush()) throw std::runtime_error("could not write propcal.json");
-  }
+  ordered_json j;
+  j["case"] = c.source();
+  j["preset"] = options.preset;
+  j["cells"] = {{"farfield", grid.far_field_file.cells}, {"prop", grid.prop_file.cells}, {"total", test.cells()}};
+  j["rotor_radius_m"] = layout.geometry.rotor.radius_m;
+  j["far_field"] = {{"radius_m", grid.far_field.radius},
+                    {"height_m", grid.far_field.height},
+                    {"radius_R", pc.far_field.radius_R},
+                    {"above_R", pc.far_field.above_R},
+                    {"below_R", pc.far_field.below_R}};
+  j["hover_omega_radps"] = hover;
+  j["rotor_turn_deg"] = ts.rotor_turn_deg;
+  j["revolutions"] = ts.revolutions;
+  j["spinup_revolutions"] = ts.spinup_revolutions;
+  j["average_revolutions"] = ts.average_revolutions;
+  ordered_json runs_json = ordered_json::array();
+  for (const RunSummary& run : runs)
+    runs_json.push_back(run_json(run, layout.geometry.rotor.radius_m, cs.units.speed_mps));
+  j["runs"] = std::move(runs_json);
+  j["fit"] = {{"thrust_coeff_Ns2", fit.thrust_coeff_Ns2},
+              {"torque_coeff_Nms2", fit.torque_coeff_Nms2},
+              {"thrust_coeff", fit.thrust_coeff},
+              {"torque_coeff", fit.torque_coeff},
+              {"thrust_worst_deviation", fit.thrust_worst_deviation},
+              {"torque_worst_deviation", fit.torque_worst_deviation}};
+  j["paper"] = {{"thrust_coeff", kPaperA},
+                {"torque_coeff", kPaperB},
+                {"thrust_coeff_Ns2", kPaperA * rho * std::pow(cs.units.length_m, 4)},
+                {"torque_coeff_Nms2", kPaperB * rho * std::pow(cs.units.length_m, 5)}};
+  j["case_law"] = {{"thrust_coeff_Ns2", m.flight.law.thrust_coeff}, {"torque_coeff_Nms2", m.flight.law.torque_coeff}};
+  j["definitions"] =
+      "thrust: the blades' pressure force along the rotor axis (up); torque: the moment about "
+      "the rotor centre the motor supplies against the air; coefficients nondimensional as the "
+      "paper's: A / (rho L^4), B / (rho L^5) with w in rad/s; figure of merit T^1.5 / "
+      "(sqrt(2 rho pi R^2) Q w)";
+  j["wall_time_s"] = wall;
+  write_json(out.file("propcal.json"), j);
   out.commit();
 
   spdlog::info("{:>10} {:>10} {:>10} {:>12} {:>12} {:>8} {:>10}", "w [rad/s]", "T [N]", "Q [N m]", "T/w^2", "Q/w^2",

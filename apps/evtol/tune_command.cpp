@@ -1,7 +1,6 @@
 // evtol tune: the paper's linear SISO models (Eqs. 9-14) and PD gains tuned on them, with the
 // Table 5 gains' responses beside them for comparison.
 #include <array>
-#include <fstream>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -11,9 +10,9 @@
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
 #include "figure.hpp"
-#include "json_writer.hpp"
 #include "flight/flight_case.hpp"
 #include "flight_case_reader.hpp"
+#include "json_file.hpp"
 #include "output_dir.hpp"
 
 #include "control/allocation.hpp"
@@ -41,13 +40,16 @@ constexpr std::array<ChannelInfo, 4> channels{{
     {evtol::control::Channel::elevator, "elevator", "pitch rate", "rad/s"},
 }};
 
-
-
-void write_response(JsonWriter& j, const evtol::control::PdGains& g, const evtol::control::StepResponse& r) {
-  j.key("kp").value(g.kp).key("kd").value(g.kd);
-  j.key("rise_time_s").value(r.rise_time_s).key("overshoot_fraction").value(r.overshoot_fraction);
-  j.key("settling_time_s").value(r.settling_time_s).key("peak_abs_handling_radps").value(r.peak_abs_handling);
-  j.key("saturated").value(r.saturated);
+ordered_json response_json(const evtol::control::PdGains& g, const evtol::control::StepResponse& r) {
+  ordered_json j;
+  j["kp"] = g.kp;
+  j["kd"] = g.kd;
+  j["rise_time_s"] = r.rise_time_s;
+  j["overshoot_fraction"] = r.overshoot_fraction;
+  j["settling_time_s"] = r.settling_time_s;
+  j["peak_abs_handling_radps"] = r.peak_abs_handling;
+  j["saturated"] = r.saturated;
+  return j;
 }
 
 struct ChannelResult {
@@ -114,37 +116,31 @@ int run_tune(const CommandOptions& options) {
   }
 
   OutputDir out(options.out_dir);
-  JsonWriter j;
-  j.begin_object();
-  j.key("case").value(c.source());
-  j.key("hover_omega_radps").value(w0);
-  j.key("speed_limits_radps").array({limits.min_radps, limits.max_radps});
-  j.key("control_interval_s").value(fc.interval_s).key("motor_lag_s").value(fc.motor_lag_s);
-  j.key("K_T_N_per_radps").value(2.0 * fc.law.thrust_coeff * w0);
-  j.key("K_A_Nm_per_radps").value(2.0 * fc.law.torque_coeff * w0);
-  j.key("channels").begin_object();
+  ordered_json j;
+  j["case"] = c.source();
+  j["hover_omega_radps"] = w0;
+  j["speed_limits_radps"] = ordered_json::array({limits.min_radps, limits.max_radps});
+  j["control_interval_s"] = fc.interval_s;
+  j["motor_lag_s"] = fc.motor_lag_s;
+  j["K_T_N_per_radps"] = 2.0 * fc.law.thrust_coeff * w0;
+  j["K_A_Nm_per_radps"] = 2.0 * fc.law.torque_coeff * w0;
+  ordered_json by_channel = ordered_json::object();
   for (std::size_t i = 0; i < channels.size(); ++i) {
     const ChannelResult& r = results[i];
-    j.key(channels[i].name).begin_object();
-    j.key("target").value(channels[i].target).key("target_unit").value(channels[i].unit);
-    j.key("plant_gain").value(r.plant.gain).key("plant_feedthrough").value(r.plant.feedthrough);
-    j.key("handling_range_radps").array({r.range.min, r.range.max});
-    j.key("requested_settling_time_s").value(fc.tune[i].settling_time_s).key("step").value(fc.tune[i].step);
-    j.key("tuned").begin_object();
-    write_response(j, r.tuned.gains, r.tuned.response);
-    j.end_object();
-    j.key("paper_table5").begin_object();
-    write_response(j, r.paper, r.paper_response);
-    j.end_object();
-    j.end_object();
+    ordered_json o;
+    o["target"] = channels[i].target;
+    o["target_unit"] = channels[i].unit;
+    o["plant_gain"] = r.plant.gain;
+    o["plant_feedthrough"] = r.plant.feedthrough;
+    o["handling_range_radps"] = ordered_json::array({r.range.min, r.range.max});
+    o["requested_settling_time_s"] = fc.tune[i].settling_time_s;
+    o["step"] = fc.tune[i].step;
+    o["tuned"] = response_json(r.tuned.gains, r.tuned.response);
+    o["paper_table5"] = response_json(r.paper, r.paper_response);
+    by_channel[channels[i].name] = std::move(o);
   }
-  j.end_object();
-  j.end_object();
-  {
-    std::ofstream f(out.file("tune.json"));
-    f << j.str();
-    if (!f.flush()) throw std::runtime_error("could not write " + out.file("tune.json").string());
-  }
+  j["channels"] = std::move(by_channel);
+  write_json(out.file("tune.json"), j);
 
   Figure fig;
   fig.columns = 2;

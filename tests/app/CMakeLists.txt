@@ -1,6 +1,6 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
-evtol_catch_test(app_tests SOURCES case_file_test.cpp json_writer_test.cpp output_dir_test.cpp restart_inputs_test.cpp
+evtol_catch_test(app_tests SOURCES case_file_test.cpp json_file_test.cpp output_dir_test.cpp restart_inputs_test.cpp
                  LIBS evtol_app_core LABELS unit)
 target_compile_definitions(app_tests PRIVATE EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml")
 
