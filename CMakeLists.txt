@@ -73,7 +73,7 @@ if(EVTOL_BUILD_APPS)
   # The app layer: case files, flags, outputs, figures.
   find_package(tomlplusplus 3.3 REQUIRED)
   find_package(CLI11 2.1 REQUIRED)
-  # The JSON outputs.
+  # The JSON outputs and the tests' reader of them.
   find_package(nlohmann_json 3.11 REQUIRED)
   # The figures are drawn through an X connection; the app checks that one opens (display_check.hpp).
   find_package(X11 REQUIRED)

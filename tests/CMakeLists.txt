@@ -51,6 +51,8 @@ add_subdirectory(control)
 add_subdirectory(mgfv)
 add_subdirectory(sliding)
 if(EVTOL_BUILD_APPS)
+  # The reader the command-line tests check the app's JSON files with.
+  add_subdirectory(json_check)
   add_subdirectory(flight)
   add_subdirectory(flow_app)
   add_subdirectory(grid)

@@ -68,9 +68,8 @@ add_test(NAME "cli: fly --aero disk restart has the same history"
 # The inner loop's statistics say how the steps ended: the two spin-up steps start below the
 # floor, and no step of this short run reaches the cap (so its drop at the cap is null).
 add_test(NAME "cli: fly --aero disk counts the steps the floor ended"
-         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-disk/summary.json
-         -DPATTERN=steps_at_absolute_floor.:.[1-9].*worst_residual_drop_at_iteration_cap.:.null.*worst_final_residual.:.[0-9]
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+         COMMAND evtol_json_check ${_work}/fly-disk/summary.json inner/steps_at_absolute_floor>=1
+                 inner/worst_residual_drop_at_iteration_cap==null inner/worst_final_residual>=0)
 set_tests_properties("cli: fly --aero disk counts the steps the floor ended" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED fly_disk)
 set_tests_properties("cli: fly --aero disk flies on the tiny grid" PROPERTIES FIXTURES_SETUP fly_disk)
@@ -104,9 +103,8 @@ evtol_cli_test("fly --aero disk restarted at its own end solves no step" CODE 0 
 set_tests_properties("cli: fly --aero disk restarted at its own end solves no step" PROPERTIES
                      FIXTURES_REQUIRED fly_disk_extended FIXTURES_SETUP fly_disk_at_end)
 add_test(NAME "cli: fly --aero disk restarted at its own end has no rate in its summary"
-         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-disk-at-end/summary.json
-         -DPATTERN=simulated_s_this_run.:.0[,.].*wall_time_s_per_simulated_s.:.null
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+         COMMAND evtol_json_check ${_work}/fly-disk-at-end/summary.json simulated_s_this_run==0
+                 wall_time_s_per_simulated_s==null)
 set_tests_properties("cli: fly --aero disk restarted at its own end has no rate in its summary" PROPERTIES
                      LABELS unit FIXTURES_REQUIRED fly_disk_at_end)
 evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT ${_work}/fly-disk-other
@@ -194,8 +192,8 @@ evtol_cli_test("fly --aero disk diverged run names the cell and the last good ch
                     --set cfd.inner_cfl=3 --set cfd.inner_max_iterations=30 --set cfd.spinup_s=0.03
                     --set flight.end_time_s=0.1
                     --set cfd.checkpoint_every=10 --out ${_fly_diverged})
-add_test(NAME "cli: fly --aero disk diverged run keeps its summary" COMMAND ${CMAKE_COMMAND}
-         -DFILE=${_fly_diverged}/summary.json -DPATTERN=status.:.\"diverged -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+add_test(NAME "cli: fly --aero disk diverged run keeps its summary"
+         COMMAND evtol_json_check ${_fly_diverged}/summary.json status==diverged)
 set_tests_properties("cli: fly --aero disk diverged run, clean" PROPERTIES LABELS unit FIXTURES_SETUP fly_diverged_clean)
 set_tests_properties("cli: fly --aero disk diverged run names the cell and the last good checkpoint" PROPERTIES
                      FIXTURES_REQUIRED fly_diverged_clean FIXTURES_SETUP fly_diverged)
@@ -221,8 +219,8 @@ evtol_cli_test("fly --aero blades diverged run names the cell, its state and no 
                ARGS fly --aero blades --no-figures --set cfd.inner_scheme=runge-kutta --set cfd.inner_cfl=8
                     --set cfd.inner_max_iterations=30 --set cfd.spinup_s=0.005 --set flight.end_time_s=0.02
                     --set cfd.checkpoint_every=1 --out ${_blades_diverged})
-add_test(NAME "cli: fly --aero blades diverged run keeps its summary" COMMAND ${CMAKE_COMMAND}
-         -DFILE=${_blades_diverged}/summary.json -DPATTERN=status.:.\"diverged -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+add_test(NAME "cli: fly --aero blades diverged run keeps its summary"
+         COMMAND evtol_json_check ${_blades_diverged}/summary.json status==diverged)
 set_tests_properties("cli: fly --aero blades diverged run names the cell, its state and no checkpoint" PROPERTIES
                      FIXTURES_SETUP fly_blades_diverged)
 set_tests_properties("cli: fly --aero blades diverged run keeps its summary" PROPERTIES LABELS unit
@@ -245,10 +243,11 @@ set_tests_properties("cli: propcal fits the propeller law on the tiny grid" PROP
 # - after the same turn, the flows at two speeds are similar but for compressibility (tip Mach
 #   0.35 and 0.43; Prandtl-Glauert's 1 / sqrt(1 - M^2) differs by 4 % between them), so T / w^2
 #   of each is within 5 % of the common fit.
-add_test(NAME "cli: propcal: thrust, torque, figure of merit and the w^2 law" COMMAND ${CMAKE_COMMAND}
-         -DSUMMARY=${_work}/propcal/propcal.json
-         "-DCHECKS=runs/0/thrust_N>=1|runs/1/thrust_N>=1|runs/0/torque_Nm>=0.01|runs/1/torque_Nm>=0.01|runs/0/figure_of_merit>=1e-3|runs/0/figure_of_merit<=1|runs/1/figure_of_merit>=1e-3|runs/1/figure_of_merit<=1|fit/thrust_worst_deviation<=0.05|fit/thrust_coeff>=1e-7"
-         -P ${PROJECT_SOURCE_DIR}/tests/flow_app/check_summary.cmake)
+add_test(NAME "cli: propcal: thrust, torque, figure of merit and the w^2 law"
+         COMMAND evtol_json_check ${_work}/propcal/propcal.json runs/0/thrust_N>=1 runs/1/thrust_N>=1
+                 runs/0/torque_Nm>=0.01 runs/1/torque_Nm>=0.01 runs/0/figure_of_merit>=1e-3 runs/0/figure_of_merit<=1
+                 runs/1/figure_of_merit>=1e-3 runs/1/figure_of_merit<=1 fit/thrust_worst_deviation<=0.05
+                 fit/thrust_coeff>=1e-7)
 set_tests_properties("cli: propcal: thrust, torque, figure of merit and the w^2 law" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED propcal)
 evtol_cli_test("propcal refuses an empty list of speeds" CODE 2 OUT ${_work}/propcal-bad1

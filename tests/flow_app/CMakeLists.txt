@@ -94,22 +94,23 @@ add_test(NAME "flow cli: diverged run, clean" COMMAND ${CMAKE_COMMAND} -E rm -rf
 evtol_cli_test("diverged run exits 1 naming the cell, position, step and state" CODE 1
                 REGEX "error: step 1 of 2 \\(t = 0 -> 0\\.1\\)[^:]*: unphysical flow state in cell [0-9]+ at \\([-+0-9.e, ]+\\): rho [-+0-9.e]+, momentum \\([-+0-9.e, ]+\\), energy [-+0-9.e]+.*last good state \\(step 0, t = 0\\)"
                 ARGS flow ${_examples}/sod.toml --set time.dt=0.1 --out ${_diverged})
-add_test(NAME "flow cli: diverged run keeps the last good state" COMMAND ${CMAKE_COMMAND} -E cat ${_diverged}/summary.json)
+add_test(NAME "flow cli: diverged run keeps the last good state"
+         COMMAND evtol_json_check ${_diverged}/summary.json status==diverged failed_step==1 outputs/last_saved_step==0)
 add_test(NAME "flow cli: diverged run wrote its series" COMMAND ${CMAKE_COMMAND} -E md5sum
          ${_diverged}/flow.pvd ${_diverged}/flow/step_000000.vtu ${_diverged}/cells.csv)
 set_tests_properties("flow cli: diverged run, clean" PROPERTIES LABELS unit FIXTURES_SETUP flow_diverged_clean)
 set_tests_properties("flow cli: diverged run exits 1 naming the cell, position, step and state" PROPERTIES
                      FIXTURES_REQUIRED flow_diverged_clean FIXTURES_SETUP flow_diverged)
 set_tests_properties("flow cli: diverged run keeps the last good state" PROPERTIES LABELS unit
-                     FIXTURES_REQUIRED flow_diverged
-                     PASS_REGULAR_EXPRESSION "\"status\": \"diverged\".*\"failed_step\": 1.*\"last_saved_step\": 0")
+                     FIXTURES_REQUIRED flow_diverged)
 set_tests_properties("flow cli: diverged run wrote its series" PROPERTIES LABELS unit FIXTURES_REQUIRED flow_diverged)
 
 # Trees of sliding domains (the [domain.<name>] layout). Each example runs shortened; its
-# summary.json is then checked against bounds by check_summary.cmake (a fixture keeps the order).
+# summary.json is then checked against bounds by evtol_json_check (a fixture keeps the order); the
+# checks come as arguments, or several in one with '|' between them.
 function(flow_summary_test name dir fixture)
-  add_test(NAME "flow cli: ${name}" COMMAND ${CMAKE_COMMAND} -DSUMMARY=${dir}/summary.json "-DCHECKS=${ARGN}"
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_summary.cmake)
+  string(REPLACE "|" ";" checks "${ARGN}")
+  add_test(NAME "flow cli: ${name}" COMMAND evtol_json_check ${dir}/summary.json ${checks})
   set_tests_properties("flow cli: ${name}" PROPERTIES LABELS unit FIXTURES_REQUIRED ${fixture})
 endfunction()
 set(_checks_at_round_off

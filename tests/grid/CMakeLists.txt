@@ -39,6 +39,7 @@ evtol_cli_test("refuses an unknown grid key" CODE 2 OUT ${_work}/bad-key
 # The paper preset: about 3.2M cells, many minutes; its counts against Table 2 (within 25 %) are
 # checked from its report. bench/RESULTS.md records a run.
 add_test(NAME "mesh cli: paper preset matches Table 2"
-         COMMAND ${CMAKE_COMMAND} -DEVTOL=$<TARGET_FILE:evtol_app> -DOUT=${_work}/paper
+         COMMAND ${CMAKE_COMMAND} -DEVTOL=$<TARGET_FILE:evtol_app> -DJSON_CHECK=$<TARGET_FILE:evtol_json_check>
+                 -DOUT=${_work}/paper
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_counts.cmake)
 set_tests_properties("mesh cli: paper preset matches Table 2" PROPERTIES LABELS slow TIMEOUT 7200 RESOURCE_LOCK display)
