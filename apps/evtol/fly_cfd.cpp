@@ -258,10 +258,16 @@ struct PictureTimes {
   bool yaw_done = false;
 };
 
-}  // namespace
+// The case of a CFD flight and what follows from it before any file is written.
+struct CfdCase {
+  CaseFile c;
+  MeshCase m;
+  std::string name;
+  grid::AeroMode mode;
+  grid::Preset preset;
+};
 
-int run_fly_cfd(const FlyOptions& options) {
-  const auto start = Clock::now();
+CfdCase read_cfd_case(const FlyOptions& options) {
   if (options.case_paths.size() > 1) {
     throw CaseError(fmt::format("--aero {} flies one case at a time ({} given)", options.aero, options.case_paths.size()));
   }
@@ -273,159 +279,224 @@ int run_fly_cfd(const FlyOptions& options) {
                    ? CaseFile::from_string(default_flight_case, "embedded default case alt12.toml")
                    : CaseFile::from_file(options.case_paths.front());
   c.apply_overrides(options.overrides);
-  const MeshCase m = read_mesh_case(c);
-  const std::string name = options.case_paths.empty() ? "alt12" : options.case_paths.front().stem().string();
-  flight::PreparedFlight prepared = [&] {
-    try {
-      return flight::prepare(m.flight);
-    } catch (const evtol::control::TuningError& e) {
-      throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
-    }
-  }();
-  const grid::GridLayout layout = case_layout(m, c.source());
-  const FigureDisplay display = open_figure_display("fly", options.figures);
+  MeshCase m = read_mesh_case(c);
+  std::string name = options.case_paths.empty() ? "alt12" : options.case_paths.front().stem().string();
+  return CfdCase{std::move(c), std::move(m), std::move(name), *mode, *preset};
+}
 
-  OutputDir out(options.out_dir);
-  RunRecord run;
-  std::filesystem::path grid_dir;
-  if (options.grid_dir) {
-    grid_dir = grid_folder(*options.grid_dir);
-    run.grid_dir = grid_dir;
-    spdlog::info("grid: {}", grid_dir.string());
-  } else {
-    grid_dir = out.file("grid/outer.msh").parent_path();
-    run.grid_dir = out.final_path() / "grid";
-    spdlog::info("making the {} grid ({} preset) ...", options.aero, options.preset);
-    grid::GridBuildOptions build;
-    build.progress = [](const std::string& line) { spdlog::debug("{}", line); };
-    (void)grid::build_grid(layout, grid::preset_sizes(*preset), *mode, grid_dir, build);
-  }
-  fsi::CoupledFlight f = [&] {
-    try {
-      return fsi::CoupledFlight(m.flight, prepared, layout, fsi::aircraft_tree(grid_dir, layout), *mode,
-                                m.cfd.settings);
-    } catch (const std::invalid_argument& e) {
-      throw CaseError(fmt::format("{}: {}", c.source(), e.what()));
-    }
-  }();
-  spdlog::info("{}: {} cells; flow step {:.4g} s ({} control interval(s) per step, {} step(s) per interval); "
-               "spin-up {} steps ({:.3f} s), {} flow steps in all",
-               name, f.cells(), f.flow_dt_s(), f.intervals_per_block(), f.steps_per_block(), f.spinup_steps(),
-               static_cast<double>(f.spinup_steps()) * f.flow_dt_s(), f.total_steps());
-
-  const fsi::RunInputs inputs = app::run_inputs(c.resolved(), f, prepared);
-  const std::filesystem::path checkpoints =
-      options.checkpoint_dir ? *options.checkpoint_dir
-                             : std::filesystem::path(out.final_path().string() + ".checkpoints");
-  if (options.restart) {
-    std::filesystem::path file = *options.restart;
-    if (std::filesystem::is_directory(file)) {
-      const auto latest = fsi::latest_checkpoint(file);
-      if (!latest) throw CaseError(fmt::format("--restart {}: the folder holds no checkpoint", file.string()));
-      file = *latest;
-    }
-    fsi::Checkpoint cp;
-    try {
-      cp = fsi::read_checkpoint(file);
-    } catch (const fsi::CheckpointError& e) {
-      throw CaseError(fmt::format("--restart: {}", e.what()));
-    }
-    app::check_restart_inputs(file, cp.inputs, inputs);
-    if (static_cast<long>(cp.records.size()) > f.total_steps()) {
-      throw CaseError(fmt::format("--restart {}: {} steps, more than the run's {}", file.string(), cp.records.size(),
-                                  f.total_steps()));
-    }
-    for (const fsi::FlowStepRecord& r : cp.records) f.replay(r);
-    f.set_flow_state(cp.q);
-    run.restarted_from = f.steps_done();
-    run.last_checkpoint = file;
-    spdlog::info("restarted from {} after {} flow steps (t = {:.4f} s)", file.string(), f.steps_done(), f.time_s());
-  }
-
-  FlowSeries series(f, display.drawing());
-  KillDuringCheckpoint kill_point;
-  PictureTimes pictures;
-  std::optional<double> yaw_start;
-  std::vector<double> wall(static_cast<std::size_t>(f.steps_done()), 0.0);
-  const int every = m.cfd.output_every;
-  auto last_print = Clock::now();
-  bool printed = false;
+flight::PreparedFlight prepare_flight(const CfdCase& k) {
   try {
-    while (f.steps_done() < f.total_steps()) {
-      const auto t0 = Clock::now();
-      const fsi::FlowStepRecord& r = f.step();
-      wall.push_back(seconds_since(t0));
-      const long n = f.steps_done();
-      if (every > 0 && n % every == 0) series.write(out, f);
-      if (!f.history().empty() && f.history().back().sample.yawing && !yaw_start) yaw_start = f.history().back().sample.t_s;
-      while (!pictures.at.empty() && f.time_s() >= pictures.at.front().first) {
-        series.pictures(out, f, pictures.at.front().second);
-        pictures.at.erase(pictures.at.begin());
-      }
-      if (yaw_start && !pictures.yaw_done && f.time_s() >= *yaw_start + 1.0) {
-        series.pictures(out, f, "yaw");
-        pictures.yaw_done = true;
-      }
-      if (m.cfd.checkpoint_every > 0 && n % m.cfd.checkpoint_every == 0) {
-        const std::filesystem::path file = checkpoints / fsi::checkpoint_name(n);
-        fsi::write_checkpoint(file, fsi::Checkpoint{inputs, f.records(), f.flow_state()}, kill_point.hook());
-        run.last_checkpoint = file;
-      }
-      if (seconds_since(last_print) > 2.0 || n == f.total_steps()) {
-        const double elapsed = seconds_since(start);
-        const double per_step = elapsed / static_cast<double>(n - run.restarted_from);
-        fmt::print(stderr, "\r  {}: step {}/{} t = {:7.3f} s, {} inner its (res {:.1e} -> {:.1e}), footprint {:5.2f} m, "
-                           "{:.0f} s elapsed, {:.0f} s to go   ",
-                   name, n, f.total_steps(), f.time_s(), r.inner_iterations, r.first_residual, r.final_residual,
-                   r.footprint_m, elapsed, per_step * static_cast<double>(f.total_steps() - n));
-        last_print = Clock::now();
-        printed = true;
-      }
-    }
-  } catch (const evtol::mgfv::FlowError& e) {
-    run.status = "diverged";
-    // libmgfv speaks in solver units; say where that is in the grid and in metres too.
-    const int domain = f.flow().grid().domain_of_cell(e.cell());
-    const Eigen::Vector3d x = f.flow().op().geometry().cell_centre.col(e.cell()) * f.settings().units.length_m;
-    run.message = fmt::format("flow step {} (t = {:.4f} s): {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); last good "
-                              "checkpoint: {}",
-                              f.steps_done() + 1, f.time_s(), e.what(), f.flow().tree().domain(domain).name, x.x(),
-                              x.y(), x.z(), run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
-  } catch (const std::exception& e) {
-    // A checkpoint that cannot be written stops the run as it is; anything else that stops the
-    // flight (a non-finite rigid state, a pose out of the middle domain's reach) is reported
-    // with what was flown up to there.
-    if (dynamic_cast<const fsi::CheckpointError*>(&e) != nullptr) throw;
-    run.status = "failed";
-    run.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f.steps_done() + 1,
-                              f.time_s(), e.what(),
-                              run.last_checkpoint ? run.last_checkpoint->string() : std::string("none"));
+    return flight::prepare(k.m.flight);
+  } catch (const evtol::control::TuningError& e) {
+    throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", k.c.source(), e.what()));
   }
-  if (printed) fmt::print(stderr, "\n");
-  if (run.status == "completed" && series.last_step() != static_cast<int>(f.steps_done())) series.write(out, f);
-  if (run.status == "completed") series.pictures(out, f, "end");
-  series.finish(out);
-  run.flow_files = series.files();
-  run.wall_time_s = seconds_since(start);
+}
 
+// The grid given by --grid, or made into the output folder's grid/.
+std::filesystem::path grid_of(const FlyOptions& options, const CfdCase& k, const grid::GridLayout& layout,
+                              const OutputDir& out, RunRecord& run) {
+  if (options.grid_dir) {
+    const std::filesystem::path dir = grid_folder(*options.grid_dir);
+    run.grid_dir = dir;
+    spdlog::info("grid: {}", dir.string());
+    return dir;
+  }
+  const std::filesystem::path dir = out.file("grid/outer.msh").parent_path();
+  run.grid_dir = out.final_path() / "grid";
+  spdlog::info("making the {} grid ({} preset) ...", options.aero, options.preset);
+  grid::GridBuildOptions build;
+  build.progress = [](const std::string& line) { spdlog::debug("{}", line); };
+  (void)grid::build_grid(layout, grid::preset_sizes(k.preset), k.mode, dir, build);
+  return dir;
+}
+
+fsi::CoupledFlight coupled_flight(const CfdCase& k, const flight::PreparedFlight& prepared, const grid::GridLayout& layout,
+                                  const std::filesystem::path& grid_dir) {
+  try {
+    return fsi::CoupledFlight(k.m.flight, prepared, layout, fsi::aircraft_tree(grid_dir, layout), k.mode,
+                              k.m.cfd.settings);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError(fmt::format("{}: {}", k.c.source(), e.what()));
+  }
+}
+
+// --restart FILE|FOLDER: the checkpoint's inputs checked against the run's, its steps replayed.
+void restart(const std::filesystem::path& given, const fsi::RunInputs& inputs, fsi::CoupledFlight& f, RunRecord& run) {
+  std::filesystem::path file = given;
+  if (std::filesystem::is_directory(file)) {
+    const auto latest = fsi::latest_checkpoint(file);
+    if (!latest) throw CaseError(fmt::format("--restart {}: the folder holds no checkpoint", file.string()));
+    file = *latest;
+  }
+  fsi::Checkpoint cp;
+  try {
+    cp = fsi::read_checkpoint(file);
+  } catch (const fsi::CheckpointError& e) {
+    throw CaseError(fmt::format("--restart: {}", e.what()));
+  }
+  app::check_restart_inputs(file, cp.inputs, inputs);
+  if (static_cast<long>(cp.records.size()) > f.total_steps()) {
+    throw CaseError(fmt::format("--restart {}: {} steps, more than the run's {}", file.string(), cp.records.size(),
+                                f.total_steps()));
+  }
+  for (const fsi::FlowStepRecord& r : cp.records) f.replay(r);
+  f.set_flow_state(cp.q);
+  run.restarted_from = f.steps_done();
+  run.last_checkpoint = file;
+  spdlog::info("restarted from {} after {} flow steps (t = {:.4f} s)", file.string(), f.steps_done(), f.time_s());
+}
+
+// The flow steps to the end, with what each leaves behind: the saved flow fields, the pictures
+// at the paper's times, the checkpoints and a progress line. A flow that turns unphysical or a
+// flight that fails ends the loop with the run's status and message set, what was flown kept.
+class StepLoop {
+ public:
+  StepLoop(fsi::CoupledFlight& f, const CfdCase& k, const fsi::RunInputs& inputs, std::filesystem::path checkpoints,
+           FlowSeries& series, RunRecord& run)
+      : f_(f), k_(k), inputs_(inputs), checkpoints_(std::move(checkpoints)), series_(series), run_(run),
+        wall_(static_cast<std::size_t>(f.steps_done()), 0.0) {}
+
+  void run(const OutputDir& out, Clock::time_point start) {
+    try {
+      while (f_.steps_done() < f_.total_steps()) {
+        const auto t0 = Clock::now();
+        const fsi::FlowStepRecord& r = f_.step();
+        wall_.push_back(seconds_since(t0));
+        after_step(out, r, start);
+      }
+    } catch (const evtol::mgfv::FlowError& e) {
+      run_.status = "diverged";
+      // libmgfv speaks in solver units; say where that is in the grid and in metres too.
+      const int domain = f_.flow().grid().domain_of_cell(e.cell());
+      const Eigen::Vector3d x = f_.flow().op().geometry().cell_centre.col(e.cell()) * f_.settings().units.length_m;
+      run_.message = fmt::format("flow step {} (t = {:.4f} s): {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); last "
+                                 "good checkpoint: {}",
+                                 f_.steps_done() + 1, f_.time_s(), e.what(), f_.flow().tree().domain(domain).name,
+                                 x.x(), x.y(), x.z(), last_checkpoint());
+    } catch (const std::exception& e) {
+      // A checkpoint that cannot be written stops the run as it is; anything else that stops the
+      // flight (a non-finite rigid state, a pose out of the middle domain's reach) is reported
+      // with what was flown up to there.
+      if (dynamic_cast<const fsi::CheckpointError*>(&e) != nullptr) throw;
+      run_.status = "failed";
+      run_.message = fmt::format("flow step {} (t = {:.4f} s): {}; last good checkpoint: {}", f_.steps_done() + 1,
+                                 f_.time_s(), e.what(), last_checkpoint());
+    }
+    if (printed_) fmt::print(stderr, "\n");
+  }
+  /// The wall time of each flow step (0 for those replayed from a checkpoint).
+  [[nodiscard]] const std::vector<double>& wall() const { return wall_; }
+
+ private:
+  void after_step(const OutputDir& out, const fsi::FlowStepRecord& r, Clock::time_point start) {
+    const long n = f_.steps_done();
+    const int every = k_.m.cfd.output_every;
+    if (every > 0 && n % every == 0) series_.write(out, f_);
+    if (!f_.history().empty() && f_.history().back().sample.yawing && !yaw_start_) yaw_start_ = f_.history().back().sample.t_s;
+    while (!pictures_.at.empty() && f_.time_s() >= pictures_.at.front().first) {
+      series_.pictures(out, f_, pictures_.at.front().second);
+      pictures_.at.erase(pictures_.at.begin());
+    }
+    if (yaw_start_ && !pictures_.yaw_done && f_.time_s() >= *yaw_start_ + 1.0) {
+      series_.pictures(out, f_, "yaw");
+      pictures_.yaw_done = true;
+    }
+    if (k_.m.cfd.checkpoint_every > 0 && n % k_.m.cfd.checkpoint_every == 0) {
+      const std::filesystem::path file = checkpoints_ / fsi::checkpoint_name(n);
+      fsi::write_checkpoint(file, fsi::Checkpoint{inputs_, f_.records(), f_.flow_state()}, kill_point_.hook());
+      run_.last_checkpoint = file;
+    }
+    if (seconds_since(last_print_) > 2.0 || n == f_.total_steps()) print_progress(r, start);
+  }
+
+  void print_progress(const fsi::FlowStepRecord& r, Clock::time_point start) {
+    const long n = f_.steps_done();
+    const double elapsed = seconds_since(start);
+    const double per_step = elapsed / static_cast<double>(n - run_.restarted_from);
+    fmt::print(stderr, "\r  {}: step {}/{} t = {:7.3f} s, {} inner its (res {:.1e} -> {:.1e}), footprint {:5.2f} m, "
+                       "{:.0f} s elapsed, {:.0f} s to go   ",
+               k_.name, n, f_.total_steps(), f_.time_s(), r.inner_iterations, r.first_residual, r.final_residual,
+               r.footprint_m, elapsed, per_step * static_cast<double>(f_.total_steps() - n));
+    last_print_ = Clock::now();
+    printed_ = true;
+  }
+
+  [[nodiscard]] std::string last_checkpoint() const {
+    return run_.last_checkpoint ? run_.last_checkpoint->string() : std::string("none");
+  }
+
+  fsi::CoupledFlight& f_;
+  const CfdCase& k_;
+  const fsi::RunInputs& inputs_;
+  std::filesystem::path checkpoints_;
+  FlowSeries& series_;
+  RunRecord& run_;
+  std::vector<double> wall_;
+  KillDuringCheckpoint kill_point_;
+  PictureTimes pictures_;
+  std::optional<double> yaw_start_;
+  Clock::time_point last_print_ = Clock::now();
+  bool printed_ = false;
+};
+
+// history.csv, flow_steps.csv, summary.json and the figures, from the flight as it ended.
+flight::FlightSummary write_outputs(const fsi::CoupledFlight& f, const CfdCase& k, const flight::PreparedFlight& prepared,
+                                    const std::vector<double>& wall, const RunRecord& run, const std::string& aero,
+                                    bool drawing, const OutputDir& out) {
   const std::vector<flight::FlightSample> all = samples(f.history(), false), flown = samples(f.history(), true);
+  const evtol::control::FlightTargetSettings& t = k.m.flight.targets;
   const flight::FlightSummary summary =
       flown.empty() ? flight::FlightSummary{}
-                    : flight::summarize(flown, {m.flight.targets.max_climb_speed_mps, m.flight.targets.yaw_rate_radps,
-                                                m.flight.targets.yaw_start_distance_m, prepared.hover_omega_radps});
+                    : flight::summarize(flown, {t.max_climb_speed_mps, t.yaw_rate_radps, t.yaw_start_distance_m,
+                                                prepared.hover_omega_radps});
   const auto& rows = f.history();
-  write_history(all, m.flight.start_clearance_m, out.file("history.csv"),
+  write_history(all, k.m.flight.start_clearance_m, out.file("history.csv"),
                 HistoryColumns{",released,ground_footprint_m,max_ground_wind_mps",
                                [&](fmt::memory_buffer& b, std::size_t i) {
                                  fmt::format_to(std::back_inserter(b), ",{},{:.6g},{:.6g}", rows[i].released ? 1 : 0,
                                                 rows[i].footprint_m, rows[i].max_ground_wind_mps);
                                }});
   write_flow_steps(f, wall, out.file("flow_steps.csv"));
-  write_cfd_summary(name, options.aero, f, summary, prepared, run, out.file("summary.json"));
-  if (display.drawing()) write_figures({NamedHistory{name, &all}}, out);
+  write_cfd_summary(k.name, aero, f, summary, prepared, run, out.file("summary.json"));
+  if (drawing) write_figures({NamedHistory{k.name, &all}}, out);
+  return summary;
+}
+
+}  // namespace
+
+int run_fly_cfd(const FlyOptions& options) {
+  const auto start = Clock::now();
+  const CfdCase k = read_cfd_case(options);
+  const flight::PreparedFlight prepared = prepare_flight(k);
+  const grid::GridLayout layout = case_layout(k.m, k.c.source());
+  const FigureDisplay display = open_figure_display("fly", options.figures);
+
+  OutputDir out(options.out_dir);
+  RunRecord run;
+  fsi::CoupledFlight f = coupled_flight(k, prepared, layout, grid_of(options, k, layout, out, run));
+  spdlog::info("{}: {} cells; flow step {:.4g} s ({} control interval(s) per step, {} step(s) per interval); "
+               "spin-up {} steps ({:.3f} s), {} flow steps in all",
+               k.name, f.cells(), f.flow_dt_s(), f.intervals_per_block(), f.steps_per_block(), f.spinup_steps(),
+               static_cast<double>(f.spinup_steps()) * f.flow_dt_s(), f.total_steps());
+  const fsi::RunInputs inputs = app::run_inputs(k.c.resolved(), f, prepared);
+  if (options.restart) restart(*options.restart, inputs, f, run);
+
+  FlowSeries series(f, display.drawing());
+  StepLoop loop(f, k, inputs,
+                options.checkpoint_dir ? *options.checkpoint_dir : std::filesystem::path(out.final_path().string() + ".checkpoints"),
+                series, run);
+  loop.run(out, start);
+  if (run.status == "completed" && series.last_step() != static_cast<int>(f.steps_done())) series.write(out, f);
+  if (run.status == "completed") series.pictures(out, f, "end");
+  series.finish(out);
+  run.flow_files = series.files();
+  run.wall_time_s = seconds_since(start);
+  const flight::FlightSummary summary =
+      write_outputs(f, k, prepared, loop.wall(), run, options.aero, display.drawing(), out);
   out.commit();
+
   const std::optional<double> rate = wall_per_simulated_s(f, run);
-  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s ({})\n", name,
+  fmt::print("\n{} ({}): {} of {} flow steps, {} cells, {:.1f} s of wall time for {:.3f} simulated s ({})\n", k.name,
              options.aero, f.steps_done(), f.total_steps(), f.cells(), run.wall_time_s, flown_s(f, run),
              rate ? fmt::format("{:.0f} s per simulated second", *rate) : std::string("no flow step solved in this run"));
   fmt::print("  reached altitude {:.3f} m, max ground footprint {:.2f} m\n", summary.max_altitude_m,
