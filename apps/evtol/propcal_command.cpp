@@ -16,6 +16,7 @@
 
 #include "case_file.hpp"
 #include "case_layout.hpp"
+#include "common/clock.hpp"
 #include "commands.hpp"
 #include "control/propeller_law.hpp"
 #include "display_check.hpp"
@@ -35,8 +36,6 @@
 
 namespace evtol::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The paper's nondimensional A and B (Sec. 2.2).
 constexpr double kPaperA = 4.26e-5, kPaperB = 1.89e-6;
@@ -114,111 +113,77 @@ void write_figure(const std::filesystem::path& path, const std::vector<RunSummar
   write_png(f, path);
 }
 
-}  // namespace
 
-int run_propcal(const PropcalOptions& options) {
-  const auto start = Clock::now();
-  const auto preset = grid::parse_preset(options.preset);
-  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
-  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
-                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
-  c.apply_overrides(options.overrides);
-  const MeshCase m = read_mesh_case(c);
-  const grid::GridLayout layout = case_layout(m, c.source());
-  const PropcalRun& pc = m.propcal;
-  const double hover = evtol::control::hover_speed(m.flight.law, m.flight.mass_kg, m.flight.g);
+fsi::PropellerTestSettings test_settings(const MeshCase& m) {
   const fsi::CfdSettings& cs = m.cfd.settings;
   fsi::PropellerTestSettings ts;
   ts.units = cs.units;
   ts.flow = cs.flow;
   ts.inner = cs.inner;
-  ts.rotor_turn_deg = pc.rotor_turn_deg;
-  ts.spinup_revolutions = pc.spinup_revolutions;
-  ts.revolutions = pc.revolutions;
-  ts.average_revolutions = pc.average_revolutions;
+  ts.rotor_turn_deg = m.propcal.rotor_turn_deg;
+  ts.spinup_revolutions = m.propcal.spinup_revolutions;
+  ts.revolutions = m.propcal.revolutions;
+  ts.average_revolutions = m.propcal.average_revolutions;
+  return ts;
+}
+
+// One speed of the test: the run with its progress, the thrust's induced speed and figure of
+// merit. A flow that turns unphysical stops the command, naming where.
+RunSummary run_at(fsi::PropellerTest& test, double ratio, double hover, int steps, std::size_t k, std::size_t runs,
+                  const MeshCase& m, double disk_area_m2) {
+  const fsi::CfdSettings& cs = m.cfd.settings;
+  RunSummary run;
+  run.ratio = ratio;
+  const double omega = run.ratio * hover;
+  const int every = std::max(1, steps / 8);
+  int done = 0;
   try {
-    (void)grid::far_field_cylinder(layout, pc.far_field, m.grid.min_gap_m);
-  } catch (const grid::GridError& e) {
-    throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
+    run.result = test.run(omega, [&](const fsi::PropellerStep& s, int n, int total) {
+      done = n;
+      if (n % every == 0 || n == total) {
+        spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
+                     "{} inner iterations",
+                     k + 1, runs, omega, n, total, s.angle_rad / (2.0 * std::numbers::pi), s.thrust_N, s.torque_Nm,
+                     s.inner_iterations);
+      }
+    });
+  } catch (const evtol::mgfv::FlowError& e) {
+    // libmgfv speaks in solver units; say where that is in the grid and in metres too.
+    const int domain = test.flow().grid().domain_of_cell(e.cell());
+    const Eigen::Vector3d x = test.flow().op().geometry().cell_centre.col(e.cell()) * cs.units.length_m;
+    throw std::runtime_error(fmt::format(
+        "run {} at {:.1f} rad/s, flow step {} of {}: {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); nothing written "
+        "(shorter steps, propcal.rotor_turn_deg, may help)",
+        k + 1, omega, done + 1, steps, e.what(), test.flow().tree().domain(domain).name, x.x(), x.y(), x.z()));
   }
-  const FigureDisplay display = open_figure_display("propcal", options.figures);
-
-  OutputDir out(options.out_dir);
-  const std::filesystem::path grid_dir = out.file("grid/prop.msh").parent_path();
-  spdlog::info("making the propeller grid ({} preset) ...", options.preset);
-  grid::GridBuildOptions build_options;
-  build_options.progress = [](const std::string& line) { spdlog::debug("{}", line); };
-  const grid::PropellerGridBuild grid =
-      grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, grid_dir, build_options);
-  const Eigen::Vector3d axis = grid::spin_axis(1);
-  fsi::PropellerTest test = [&] {
-    try {
-      return fsi::PropellerTest(fsi::propeller_tree(grid_dir, cs.units.length_m, grid.prop.centre, grid.prop.axis),
-                                grid.prop.centre, axis, ts);
-    } catch (const std::invalid_argument& e) {
-      throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
-    }
-  }();
-  const int steps = test.steps_for(hover);
-  spdlog::info("{} cells (far field {}, propeller {}); {} runs of {} flow steps ({:g} deg each, {:g} revolutions, "
-               "spin-up {:g}, the last {:g} averaged); hover speed {:.2f} rad/s",
-               test.cells(), grid.far_field_file.cells, grid.prop_file.cells, pc.speed_ratios.size(), steps,
-               ts.rotor_turn_deg, ts.revolutions, ts.spinup_revolutions, ts.average_revolutions, hover);
-
-  std::vector<const evtol::mgfv::Mesh*> meshes{&test.flow().tree().domain(0).mesh, &test.flow().tree().domain(1).mesh};
-  flow::VtkSeries series(meshes, {"farfield", "prop"});
+  const fsi::SpeedResult& r = run.result;
   const double rho = cs.units.density_kgpm3;
-  const double disk = std::numbers::pi * std::pow(layout.geometry.rotor.radius_m, 2);
-  std::vector<RunSummary> runs;
-  for (std::size_t k = 0; k < pc.speed_ratios.size(); ++k) {
-    RunSummary run;
-    run.ratio = pc.speed_ratios[k];
-    const double omega = run.ratio * hover;
-    const int every = std::max(1, steps / 8);
-    int done = 0;
-    try {
-      run.result = test.run(omega, [&](const fsi::PropellerStep& s, int n, int total) {
-        done = n;
-        if (n % every == 0 || n == total) {
-          spdlog::info("run {}/{} at {:.1f} rad/s: step {}/{}, {:.2f} revolutions, thrust {:.2f} N, torque {:.3f} N m, "
-                       "{} inner iterations",
-                       k + 1, pc.speed_ratios.size(), omega, n, total, s.angle_rad / (2.0 * std::numbers::pi),
-                       s.thrust_N, s.torque_Nm, s.inner_iterations);
-        }
-      });
-    } catch (const evtol::mgfv::FlowError& e) {
-      // libmgfv speaks in solver units; say where that is in the grid and in metres too.
-      const int domain = test.flow().grid().domain_of_cell(e.cell());
-      const Eigen::Vector3d x = test.flow().op().geometry().cell_centre.col(e.cell()) * cs.units.length_m;
-      throw std::runtime_error(fmt::format(
-          "run {} at {:.1f} rad/s, flow step {} of {}: {} (domain '{}', at ({:.3f}, {:.3f}, {:.3f}) m); nothing written "
-          "(shorter steps, propcal.rotor_turn_deg, may help)",
-          k + 1, omega, done + 1, steps, e.what(), test.flow().tree().domain(domain).name, x.x(), x.y(), x.z()));
-    }
-    const fsi::SpeedResult& r = run.result;
-    if (r.thrust_N > 0.0 && r.torque_Nm > 0.0) {
-      run.induced_mps = std::sqrt(r.thrust_N / (2.0 * rho * disk));
-      run.figure_of_merit = std::pow(r.thrust_N, 1.5) / (std::sqrt(2.0 * rho * disk) * r.torque_Nm * r.omega_radps);
-    }
-    series.write(out.folder(), static_cast<int>(k), r.steps.back().t_s, test.nodes(r.steps.back().angle_rad), fsi::to_si(test.state(), cs.units),
-                 cs.flow.gas);
-    runs.push_back(std::move(run));
+  if (r.thrust_N > 0.0 && r.torque_Nm > 0.0) {
+    run.induced_mps = std::sqrt(r.thrust_N / (2.0 * rho * disk_area_m2));
+    run.figure_of_merit = std::pow(r.thrust_N, 1.5) / (std::sqrt(2.0 * rho * disk_area_m2) * r.torque_Nm * r.omega_radps);
   }
-  series.write_index(out.folder());
-  std::vector<fsi::SpeedResult> results;
-  for (const RunSummary& r : runs) results.push_back(r.result);
-  const fsi::PropellerLawFit fit = fsi::fit_propeller_law(results, cs.units);
+  return run;
+}
 
-  write_steps_csv(out.file("propcal_steps.csv"), runs);
-  if (display.drawing()) write_figure(out.file("propcal.png"), runs);
-  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+struct PropcalGrid {
+  grid::PropellerGridBuild build;
+  std::filesystem::path dir;
+};
+
+ordered_json propcal_json(const CaseFile& c, const std::string& preset, const MeshCase& m, const grid::GridLayout& layout,
+                          const PropcalGrid& g, const fsi::PropellerTest& test, double hover,
+                          const std::vector<RunSummary>& runs, const fsi::PropellerLawFit& fit, double wall) {
+  const fsi::CfdSettings& cs = m.cfd.settings;
+  const fsi::PropellerTestSettings ts = test_settings(m);
+  const PropcalRun& pc = m.propcal;
+  const double rho = cs.units.density_kgpm3;
   ordered_json j;
   j["case"] = c.source();
-  j["preset"] = options.preset;
-  j["cells"] = {{"farfield", grid.far_field_file.cells}, {"prop", grid.prop_file.cells}, {"total", test.cells()}};
+  j["preset"] = preset;
+  j["cells"] = {{"farfield", g.build.far_field_file.cells}, {"prop", g.build.prop_file.cells}, {"total", test.cells()}};
   j["rotor_radius_m"] = layout.geometry.rotor.radius_m;
-  j["far_field"] = {{"radius_m", grid.far_field.radius},
-                    {"height_m", grid.far_field.height},
+  j["far_field"] = {{"radius_m", g.build.far_field.radius},
+                    {"height_m", g.build.far_field.height},
                     {"radius_R", pc.far_field.radius_R},
                     {"above_R", pc.far_field.above_R},
                     {"below_R", pc.far_field.below_R}};
@@ -228,8 +193,7 @@ int run_propcal(const PropcalOptions& options) {
   j["spinup_revolutions"] = ts.spinup_revolutions;
   j["average_revolutions"] = ts.average_revolutions;
   ordered_json runs_json = ordered_json::array();
-  for (const RunSummary& run : runs)
-    runs_json.push_back(run_json(run, layout.geometry.rotor.radius_m, cs.units.speed_mps));
+  for (const RunSummary& run : runs) runs_json.push_back(run_json(run, layout.geometry.rotor.radius_m, cs.units.speed_mps));
   j["runs"] = std::move(runs_json);
   j["fit"] = {{"thrust_coeff_Ns2", fit.thrust_coeff_Ns2},
               {"torque_coeff_Nms2", fit.torque_coeff_Nms2},
@@ -248,9 +212,10 @@ int run_propcal(const PropcalOptions& options) {
       "paper's: A / (rho L^4), B / (rho L^5) with w in rad/s; figure of merit T^1.5 / "
       "(sqrt(2 rho pi R^2) Q w)";
   j["wall_time_s"] = wall;
-  write_json(out.file("propcal.json"), j);
-  out.commit();
+  return j;
+}
 
+void log_table(const std::vector<RunSummary>& runs, const fsi::PropellerLawFit& fit) {
   spdlog::info("{:>10} {:>10} {:>10} {:>12} {:>12} {:>8} {:>10}", "w [rad/s]", "T [N]", "Q [N m]", "T/w^2", "Q/w^2",
                "FM", "settled");
   for (const RunSummary& run : runs) {
@@ -261,6 +226,72 @@ int run_propcal(const PropcalOptions& options) {
   }
   spdlog::info("fit: A = {:.4g} N s^2 ({:.3g} nondimensional; paper {:.3g}), B = {:.4g} N m s^2 ({:.3g}; paper {:.3g})",
                fit.thrust_coeff_Ns2, fit.thrust_coeff, kPaperA, fit.torque_coeff_Nms2, fit.torque_coeff, kPaperB);
+}
+
+}  // namespace
+
+int run_propcal(const PropcalOptions& options) {
+  const auto start = Clock::now();
+  const auto preset = grid::parse_preset(options.preset);
+  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
+  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
+                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
+  c.apply_overrides(options.overrides);
+  const MeshCase m = read_mesh_case(c);
+  const grid::GridLayout layout = case_layout(m, c.source());
+  const PropcalRun& pc = m.propcal;
+  const double hover = evtol::control::hover_speed(m.flight.law, m.flight.mass_kg, m.flight.g);
+  const fsi::CfdSettings& cs = m.cfd.settings;
+  try {
+    (void)grid::far_field_cylinder(layout, pc.far_field, m.grid.min_gap_m);
+  } catch (const grid::GridError& e) {
+    throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
+  }
+  const FigureDisplay display = open_figure_display("propcal", options.figures);
+
+  OutputDir out(options.out_dir);
+  PropcalGrid g;
+  g.dir = out.file("grid/prop.msh").parent_path();
+  spdlog::info("making the propeller grid ({} preset) ...", options.preset);
+  grid::GridBuildOptions build_options;
+  build_options.progress = [](const std::string& line) { spdlog::debug("{}", line); };
+  g.build = grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, g.dir, build_options);
+  fsi::PropellerTest test = [&] {
+    try {
+      return fsi::PropellerTest(fsi::propeller_tree(g.dir, cs.units.length_m, g.build.prop.centre, g.build.prop.axis),
+                                g.build.prop.centre, grid::spin_axis(1), test_settings(m));
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
+    }
+  }();
+  const int steps = test.steps_for(hover);
+  const fsi::PropellerTestSettings ts = test_settings(m);
+  spdlog::info("{} cells (far field {}, propeller {}); {} runs of {} flow steps ({:g} deg each, {:g} revolutions, "
+               "spin-up {:g}, the last {:g} averaged); hover speed {:.2f} rad/s",
+               test.cells(), g.build.far_field_file.cells, g.build.prop_file.cells, pc.speed_ratios.size(), steps,
+               ts.rotor_turn_deg, ts.revolutions, ts.spinup_revolutions, ts.average_revolutions, hover);
+
+  std::vector<const evtol::mgfv::Mesh*> meshes{&test.flow().tree().domain(0).mesh, &test.flow().tree().domain(1).mesh};
+  flow::VtkSeries series(meshes, {"farfield", "prop"});
+  const double disk = std::numbers::pi * std::pow(layout.geometry.rotor.radius_m, 2);
+  std::vector<RunSummary> runs;
+  for (std::size_t k = 0; k < pc.speed_ratios.size(); ++k) {
+    runs.push_back(run_at(test, pc.speed_ratios[k], hover, steps, k, pc.speed_ratios.size(), m, disk));
+    const fsi::SpeedResult& r = runs.back().result;
+    series.write(out.folder(), static_cast<int>(k), r.steps.back().t_s, test.nodes(r.steps.back().angle_rad),
+                 fsi::to_si(test.state(), cs.units), cs.flow.gas);
+  }
+  series.write_index(out.folder());
+  std::vector<fsi::SpeedResult> results;
+  for (const RunSummary& r : runs) results.push_back(r.result);
+  const fsi::PropellerLawFit fit = fsi::fit_propeller_law(results, cs.units);
+
+  write_steps_csv(out.file("propcal_steps.csv"), runs);
+  if (display.drawing()) write_figure(out.file("propcal.png"), runs);
+  const double wall = seconds_since(start);
+  write_json(out.file("propcal.json"), propcal_json(c, options.preset, m, layout, g, test, hover, runs, fit, wall));
+  out.commit();
+  log_table(runs, fit);
   spdlog::info("wrote {} in {:.1f} s", out.final_path().string(), wall);
   return ok;
 }
