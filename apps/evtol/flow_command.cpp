@@ -333,6 +333,143 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
 
 }  // namespace
 
+namespace {
+
+// What the summary knows before the first step: the case, the grid, the totals at the start.
+flow::FlowSummary summary_at_start(const FlowCase& f, flow::FlowGrid& g, int steps, const CellsAt& cells0,
+                                   const evtol::mgfv::States& q) {
+  flow::FlowSummary s;
+  for (const flow::WallTag& w : g.walls()) s.walls.push_back(flow::WallRecord{w.name, w.kind, 0.0, Eigen::Vector3d::Zero()});
+  s.case_name = f.name;
+  s.source = f.source;
+  s.mesh = g.mesh_info();
+  s.motion = f.tree ? "tree" : f.motion.kind_name;
+  s.limiter = f.op.second_order ? f.limiter_name : "none (first order)";
+  s.order = f.op.second_order ? 2 : 1;
+  s.steps_planned = steps;
+  s.dt = f.dt;
+  s.end_time = f.end_time;
+  s.start = flow::totals(cells0.volume, q);
+  return s;
+}
+
+// The march from t = 0 to the end time, one dual-time step after another, with the summary's
+// running figures, the saved fields and the log. A step that fails or turns unphysical ends the
+// march with the summary's status and message set; q keeps the last good state.
+class March {
+ public:
+  March(const FlowCase& f, flow::FlowGrid& g, int steps, flow::FlowSummary& s, flow::VtkSeries& series,
+        const OutputDir& out)
+      : f_(f), g_(g), steps_(steps), s_(s), series_(series), out_(out), q_inf_(f.op.gas.conserved(f.initial)),
+        free_stream_(f.exact.kind == flow::ExactKind::free_stream), log_every_(steps <= 50 ? 1 : (steps + 19) / 20) {}
+
+  void run(evtol::mgfv::States& q) {
+    // A uniform flow must stay uniform: its worst deviation over every step, not only the last.
+    if (free_stream_) s_.max_freestream_deviation = deviation(q);
+    for (int n = 1; n <= steps_; ++n) {
+      const double t_new = n == steps_ ? f_.end_time : n * f_.dt;
+      try {
+        step(n, t_new, q);
+      } catch (const evtol::mgfv::FlowError& e) {
+        stop(n, t_new, "diverged", fmt::format("inner iteration at the half level: {}", placed(e, g_)), ", ");
+        break;
+      } catch (const Unphysical& e) {
+        stop(n, t_new, "diverged", e.what(), ": ");
+        break;
+      } catch (const std::exception& e) {
+        stop(n, t_new, "failed", e.what(), ": ");
+        break;
+      }
+    }
+    progress_.clear();
+    s_.wall_time_s = progress_.elapsed();
+  }
+  [[nodiscard]] int done() const { return done_; }
+  [[nodiscard]] double time() const { return t_old_; }
+
+ private:
+  double deviation(const evtol::mgfv::States& state) const {
+    return state.cols() > 0 ? (state.colwise() - q_inf_).cwiseAbs().maxCoeff() : 0.0;
+  }
+
+  void step(int n, double t_new, evtol::mgfv::States& q) {
+    const evtol::mgfv::IdealGas& gas = f_.op.gas;
+    g_.begin_step(t_old_, t_new, q);
+    trial_ = q;
+    const evtol::mgfv::InnerReport r = evtol::mgfv::solve_step(g_.op(), trial_, f_.dual);
+    if (const auto bad = unphysical_cell(trial_, gas)) {
+      const evtol::mgfv::Conserved state = trial_.col(*bad);
+      const evtol::mgfv::Primitive w = gas.primitive(state);
+      throw Unphysical(fmt::format("{} at the end of the step; velocity ({:.6g}, {:.6g}, {:.6g}), pressure {:.6g}",
+                                   placed(evtol::mgfv::FlowError(*bad, g_.cells_at(t_new).centre.col(*bad), state), g_),
+                                   w.u.x(), w.u.y(), w.u.z(), w.p));
+    }
+    q = trial_;
+    t_old_ = t_new;
+    done_ = n;
+    s_.inner.add(r);
+    g_.step_accepted();
+    if (free_stream_) s_.max_freestream_deviation = std::max(*s_.max_freestream_deviation, deviation(q));
+    for (std::size_t k = 0; k < s_.walls.size(); ++k) {
+      const auto loads = g_.op().wall_loads(g_.walls()[k].tag, Eigen::Vector3d::Zero());
+      s_.walls[k].work += loads.work;
+      s_.walls[k].force_end = loads.force;
+    }
+    const bool loud = n % log_every_ == 0 || n == steps_;
+    if (loud) progress_.clear();
+    spdlog::log(loud ? spdlog::level::info : spdlog::level::debug,
+                "step {}/{}: t = {:.6g}, {} inner iterations, residual {:.3e} -> {:.3e} (drop {:.2e}), {}", n, steps_,
+                t_new, r.iterations, r.first_residual, r.final_residual,
+                r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, evtol::mgfv::to_string(r.stop));
+    progress_.show(n, steps_, t_new, f_.end_time);
+    if (n % f_.every == 0 || n == steps_) series_.write(out_.folder(), n, t_new, g_.nodes(t_new), q, gas);
+  }
+
+  void stop(int n, double t_new, const char* status, const std::string& what, const char* separator) {
+    s_.status = status;
+    s_.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}){}{}", n, steps_, t_old_, t_new, separator, what);
+    s_.failed_step = n;
+  }
+
+  const FlowCase& f_;
+  flow::FlowGrid& g_;
+  int steps_;
+  flow::FlowSummary& s_;
+  flow::VtkSeries& series_;
+  const OutputDir& out_;
+  evtol::mgfv::Conserved q_inf_;
+  bool free_stream_;
+  int log_every_;
+  Progress progress_;
+  evtol::mgfv::States trial_;
+  double t_old_ = 0.0;
+  int done_ = 0;
+};
+
+// The summary's figures of where the march ended, and every file of the run but summary.json.
+void write_end(const FlowCase& f, flow::FlowGrid& g, const March& march, const evtol::mgfv::States& q,
+               flow::VtkSeries& series, flow::FlowSummary& s, const OutputDir& out) {
+  const evtol::mgfv::IdealGas& gas = f.op.gas;
+  const int done = march.done();
+  const double t = march.time();
+  s.steps = done;
+  s.final_time = t;
+  const CellsAt cells = g.cells_at(t);
+  s.end = flow::totals(cells.volume, q);
+  s.mesh.volume_end = 0.0;
+  for (double v : cells.volume) s.mesh.volume_end += v;
+  s.error = error_norms(f, cells, q, t);
+  g.add_to(s);
+  if (series.last_step() != done) series.write(out.folder(), done, t, g.nodes(t), q, gas);
+  series.write_index(out.folder());
+  s.flow_files = series.files();
+  s.last_saved_step = series.last_step();
+  if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);
+  s.cells_csv = f.cells_csv;
+}
+
+}  // namespace
+
 int run_flow(const CommandOptions& options) {
   if (!options.case_path) {
     fmt::print(stderr,
@@ -351,118 +488,27 @@ int run_flow(const CommandOptions& options) {
   const std::unique_ptr<flow::FlowGrid> grid =
       f.tree ? flow::make_tree_grid(f) : std::unique_ptr<flow::FlowGrid>(std::make_unique<MeshGrid>(c, f, steps));
   flow::FlowGrid& g = *grid;
-
   spdlog::info(
       "{}: {} steps of dt {:g} to t = {:g}; order {}{}, {}, {} inner iterations at cfl {:g}, at most {}, "
       "relative drop {:g}, floor {:g}",
       f.name, steps, f.dt, f.end_time, f.op.second_order ? 2 : 1,
       f.op.second_order ? fmt::format(", limiter {}", f.limiter_name) : std::string(), g.describe(),
-      evtol::mgfv::to_string(f.dual.scheme), f.dual.cfl,
-      f.dual.max_iterations, f.dual.relative_drop, f.dual.absolute_floor);
+      evtol::mgfv::to_string(f.dual.scheme), f.dual.cfl, f.dual.max_iterations, f.dual.relative_drop,
+      f.dual.absolute_floor);
 
   // The initial state at the cell centroids.
   const CellsAt cells0 = g.cells_at(0.0);
   evtol::mgfv::States q(5, g.cells());
   for (evtol::mgfv::Index i = 0; i < g.cells(); ++i) q.col(i) = gas.conserved(flow::initial_state(f, cells0.centre.col(i)));
-
-  flow::FlowSummary s;
-  for (const flow::WallTag& w : g.walls()) s.walls.push_back(flow::WallRecord{w.name, w.kind, 0.0, Eigen::Vector3d::Zero()});
-  s.case_name = f.name;
-  s.source = f.source;
-  s.mesh = g.mesh_info();
-  s.motion = f.tree ? "tree" : f.motion.kind_name;
-  s.limiter = f.op.second_order ? f.limiter_name : "none (first order)";
-  s.order = f.op.second_order ? 2 : 1;
-  s.steps_planned = steps;
-  s.dt = f.dt;
-  s.end_time = f.end_time;
-  s.start = flow::totals(cells0.volume, q);
-
-  // A uniform flow must stay uniform: its worst deviation over every step, not only the last.
-  const bool free_stream = f.exact.kind == flow::ExactKind::free_stream;
-  const evtol::mgfv::Conserved q_inf = gas.conserved(f.initial);
-  const auto deviation = [&](const evtol::mgfv::States& state) {
-    return state.cols() > 0 ? (state.colwise() - q_inf).cwiseAbs().maxCoeff() : 0.0;
-  };
-  if (free_stream) s.max_freestream_deviation = deviation(q);
+  flow::FlowSummary s = summary_at_start(f, g, steps, cells0, q);
 
   OutputDir out(options.out_dir);
   const std::unique_ptr<flow::VtkSeries> series = g.vtk_series();
-  double t_old = 0.0;
   series->write(out.folder(), 0, 0.0, g.nodes(0.0), q, gas);
-
-  Progress progress;
-  const int log_every = steps <= 50 ? 1 : (steps + 19) / 20;
-  int done = 0;
-  evtol::mgfv::States trial;
-  for (int n = 1; n <= steps; ++n) {
-    const double t_new = n == steps ? f.end_time : n * f.dt;
-    try {
-      g.begin_step(t_old, t_new, q);
-      trial = q;
-      const evtol::mgfv::InnerReport r = evtol::mgfv::solve_step(g.op(), trial, f.dual);
-      if (const auto bad = unphysical_cell(trial, gas)) {
-        const evtol::mgfv::Conserved state = trial.col(*bad);
-        const evtol::mgfv::Primitive w = gas.primitive(state);
-        throw Unphysical(fmt::format("{} at the end of the step; velocity ({:.6g}, {:.6g}, {:.6g}), pressure {:.6g}",
-                                     placed(evtol::mgfv::FlowError(*bad, g.cells_at(t_new).centre.col(*bad), state), g),
-                                     w.u.x(), w.u.y(), w.u.z(), w.p));
-      }
-      q = trial;
-      t_old = t_new;
-      done = n;
-      s.inner.add(r);
-      g.step_accepted();
-      if (free_stream) s.max_freestream_deviation = std::max(*s.max_freestream_deviation, deviation(q));
-      for (std::size_t k = 0; k < s.walls.size(); ++k) {
-        const auto loads = g.op().wall_loads(g.walls()[k].tag, Eigen::Vector3d::Zero());
-        s.walls[k].work += loads.work;
-        s.walls[k].force_end = loads.force;
-      }
-      const bool loud = n % log_every == 0 || n == steps;
-      if (loud) progress.clear();
-      spdlog::log(loud ? spdlog::level::info : spdlog::level::debug,
-                  "step {}/{}: t = {:.6g}, {} inner iterations, residual {:.3e} -> {:.3e} (drop {:.2e}), {}", n, steps,
-                  t_new, r.iterations, r.first_residual, r.final_residual,
-                  r.first_residual > 0.0 ? r.final_residual / r.first_residual : 0.0, evtol::mgfv::to_string(r.stop));
-      progress.show(n, steps, t_new, f.end_time);
-      if (n % f.every == 0 || n == steps) series->write(out.folder(), n, t_new, g.nodes(t_new), q, gas);
-    } catch (const evtol::mgfv::FlowError& e) {
-      s.status = "diverged";
-      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}), inner iteration at the half level: {}", n, steps,
-                              t_old, t_new, placed(e, g));
-      s.failed_step = n;
-      break;
-    } catch (const Unphysical& e) {
-      s.status = "diverged";
-      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}): {}", n, steps, t_old, t_new, e.what());
-      s.failed_step = n;
-      break;
-    } catch (const std::exception& e) {
-      s.status = "failed";
-      s.message = fmt::format("step {} of {} (t = {:.6g} -> {:.6g}): {}", n, steps, t_old, t_new, e.what());
-      s.failed_step = n;
-      break;
-    }
-  }
-  progress.clear();
-  s.wall_time_s = progress.elapsed();
-
+  March march(f, g, steps, s, *series, out);
+  march.run(q);
   // What was reached: the last good state, written whatever happened.
-  s.steps = done;
-  s.final_time = t_old;
-  const CellsAt cells = g.cells_at(t_old);
-  s.end = flow::totals(cells.volume, q);
-  s.mesh.volume_end = 0.0;
-  for (double v : cells.volume) s.mesh.volume_end += v;
-  s.error = error_norms(f, cells, q, t_old);
-  g.add_to(s);
-  if (series->last_step() != done) series->write(out.folder(), done, t_old, g.nodes(t_old), q, gas);
-  series->write_index(out.folder());
-  s.flow_files = series->files();
-  s.last_saved_step = series->last_step();
-  if (f.cells_csv) flow::write_cells_csv(out.file("cells.csv"), cells.centre, q, gas);
-  s.cells_csv = f.cells_csv;
+  write_end(f, g, march, q, *series, s, out);
   flow::write_summary(s, out.file("summary.json"));
   out.commit();
   print_summary(s, out.final_path());
@@ -470,7 +516,7 @@ int run_flow(const CommandOptions& options) {
     fmt::print(stderr,
                "error: {}\n  the run stopped; the last good state (step {}, t = {:.6g}) is in {} and its "
                "summary.json says status \"{}\"\n",
-               s.message, done, t_old, out.final_path().string(), s.status);
+               s.message, march.done(), march.time(), out.final_path().string(), s.status);
     return failure;
   }
   return ok;
