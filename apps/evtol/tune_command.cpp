@@ -82,40 +82,12 @@ std::vector<double> six_dof_step(const flight::PreparedFlight& p, const flight::
 
 }  // namespace
 
-int run_tune(const CommandOptions& options) {
-  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
-                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
-  c.apply_overrides(options.overrides);
-  flight::FlightCase fc = read_flight_case(c);
-  const FigureDisplay display = open_figure_display("tune", options.figures);
-  fc.gains = flight::GainSource::tuned;  // tuning is what this command is for
-  spdlog::info("case: {}", c.source());
-  const flight::PreparedFlight p = [&] {
-    try {
-      return flight::prepare(fc);
-    } catch (const evtol::control::TuningError& e) {
-      throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
-    }
-  }();
+namespace {
+
+ordered_json tune_json(const CaseFile& c, const flight::FlightCase& fc, const flight::PreparedFlight& p,
+                       const std::array<ChannelResult, 4>& results) {
   const double w0 = p.hover_omega_radps;
-  const evtol::control::SpeedLimits limits = p.limits;
-  const evtol::control::ChannelGains paper = evtol::control::paper_table5_gains();
-  const Eigen::Matrix3d& inertia = p.mass.model.inertia();
-  spdlog::info("inertia diagonal (I_xx, I_yy, I_zz) = ({:.3f}, {:.3f}, {:.3f}) kg m^2, rotor inertia {:.4f} kg m^2",
-               inertia(0, 0), inertia(1, 1), inertia(2, 2), p.mass.rotor_inertia_kgm2);
-
-  std::array<ChannelResult, 4> results{};
-  for (std::size_t i = 0; i < channels.size(); ++i) {
-    ChannelResult& r = results[i];
-    r.plant = evtol::control::plant_of(p.plants, channels[i].channel);
-    r.range = p.handling_ranges[i];
-    r.tuned = *p.tuned[i];
-    const evtol::control::LoopSettings loop{fc.interval_s, fc.motor_lag_s, r.range.min, r.range.max};
-    r.paper = evtol::control::gains_of(paper, channels[i].channel);
-    r.paper_response = evtol::control::step_response(r.plant, r.paper, loop, fc.tune[i].step, r.tuned.response.t_s.back());
-  }
-
-  OutputDir out(options.out_dir);
+  const evtol::control::SpeedLimits& limits = p.limits;
   ordered_json j;
   j["case"] = c.source();
   j["hover_omega_radps"] = w0;
@@ -140,8 +112,11 @@ int run_tune(const CommandOptions& options) {
     by_channel[channels[i].name] = std::move(o);
   }
   j["channels"] = std::move(by_channel);
-  write_json(out.file("tune.json"), j);
 
+  return j;
+}
+
+Figure tune_figure(const flight::FlightCase& fc, const std::array<ChannelResult, 4>& results) {
   Figure fig;
   fig.columns = 2;
   fig.width_px = 1400;
@@ -160,9 +135,12 @@ int run_tune(const CommandOptions& options) {
     fig.panels.push_back(std::move(output));
     fig.panels.push_back(std::move(handling));
   }
-  if (display.drawing()) write_png(fig, out.file("tune.png"));
 
-  // The paper's Fig. 6: the linear model against the 6-DOF flight, climb speed and yaw rate.
+  return fig;
+}
+
+// The paper's Fig. 6: the linear model against the 6-DOF flight, climb speed and yaw rate.
+Figure fig6_figure(const flight::PreparedFlight& p, const flight::FlightCase& fc, const std::array<ChannelResult, 4>& results) {
   Figure fig6;
   fig6.columns = 2;
   fig6.width_px = 1400;
@@ -178,9 +156,12 @@ int run_tune(const CommandOptions& options) {
     panel.series.push_back({"6-DOF flight", t6, y6, true});
     fig6.panels.push_back(std::move(panel));
   }
-  if (display.drawing()) write_png(fig6, out.file("fig6_model_vs_flight.png"));
-  out.commit();
+  return fig6;
+}
 
+void print_table(const flight::PreparedFlight& p, const std::array<ChannelResult, 4>& results) {
+  const double w0 = p.hover_omega_radps;
+  const evtol::control::SpeedLimits& limits = p.limits;
   fmt::print("hover speed w0 = {:.2f} rad/s ({:.0f} rpm); speed limits {:.1f} .. {:.1f} rad/s\n", w0,
              w0 * 30.0 / 3.141592653589793, limits.min_radps, limits.max_radps);
   fmt::print("{:<9} {:>11} {:>10} {:>10} {:>9} {:>9} {:>10} {:>10}\n", "channel", "plant gain", "Kp", "Kd",
@@ -192,6 +173,49 @@ int run_tune(const CommandOptions& options) {
                r.plant.gain, r.tuned.gains.kp, r.tuned.gains.kd, s.rise_time_s, s.settling_time_s,
                100.0 * s.overshoot_fraction, s.peak_abs_handling);
   }
+}
+
+}  // namespace
+
+int run_tune(const CommandOptions& options) {
+  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
+                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
+  c.apply_overrides(options.overrides);
+  flight::FlightCase fc = read_flight_case(c);
+  const FigureDisplay display = open_figure_display("tune", options.figures);
+  fc.gains = flight::GainSource::tuned;  // tuning is what this command is for
+  spdlog::info("case: {}", c.source());
+  const flight::PreparedFlight p = [&] {
+    try {
+      return flight::prepare(fc);
+    } catch (const evtol::control::TuningError& e) {
+      throw CaseError(fmt::format("{}: the PD tuning cannot meet the [tune] requests: {}", c.source(), e.what()));
+    }
+  }();
+  const evtol::control::ChannelGains paper = evtol::control::paper_table5_gains();
+  const Eigen::Matrix3d& inertia = p.mass.model.inertia();
+  spdlog::info("inertia diagonal (I_xx, I_yy, I_zz) = ({:.3f}, {:.3f}, {:.3f}) kg m^2, rotor inertia {:.4f} kg m^2",
+               inertia(0, 0), inertia(1, 1), inertia(2, 2), p.mass.rotor_inertia_kgm2);
+
+  std::array<ChannelResult, 4> results{};
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    ChannelResult& r = results[i];
+    r.plant = evtol::control::plant_of(p.plants, channels[i].channel);
+    r.range = p.handling_ranges[i];
+    r.tuned = *p.tuned[i];
+    const evtol::control::LoopSettings loop{fc.interval_s, fc.motor_lag_s, r.range.min, r.range.max};
+    r.paper = evtol::control::gains_of(paper, channels[i].channel);
+    r.paper_response = evtol::control::step_response(r.plant, r.paper, loop, fc.tune[i].step, r.tuned.response.t_s.back());
+  }
+
+  OutputDir out(options.out_dir);
+  write_json(out.file("tune.json"), tune_json(c, fc, p, results));
+  if (display.drawing()) {
+    write_png(tune_figure(fc, results), out.file("tune.png"));
+    write_png(fig6_figure(p, fc, results), out.file("fig6_model_vs_flight.png"));
+  }
+  out.commit();
+  print_table(p, results);
   fmt::print("wrote {}/tune.json{}\n", out.final_path().string(),
              display.drawing() ? ", tune.png and fig6_model_vs_flight.png" : "");
   return ok;
