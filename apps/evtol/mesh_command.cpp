@@ -11,6 +11,7 @@
 
 #include "case_file.hpp"
 #include "case_layout.hpp"
+#include "common/clock.hpp"
 #include "commands.hpp"
 #include "display_check.hpp"
 #include "embedded_cases.hpp"
@@ -27,8 +28,6 @@
 
 namespace evtol::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct DomainResult {
   grid::DomainFile file;
@@ -155,36 +154,18 @@ ordered_json interfaces_json(const std::array<DomainResult, grid::kDomainCount>&
 
 }  // namespace
 
-int run_mesh(const MeshOptions& options) {
-  const auto start = Clock::now();
-  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
-                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
-  c.apply_overrides(options.overrides);
-  const MeshCase m = read_mesh_case(c);
-  const FigureDisplay display = open_figure_display("mesh", options.figures);
-  const auto preset = grid::parse_preset(options.preset);
-  const auto mode = grid::parse_aero_mode(options.aero);
-  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
-  if (!mode) throw CaseError(fmt::format("--aero {}: expected blades or disk", options.aero));
-  const grid::GridLayout layout = case_layout(m, c.source());
-  const grid::Placement& p = layout.placement;
-  spdlog::info("case: {}; preset {}, aero {}", c.source(), options.preset, options.aero);
-  spdlog::info("placement: middle axis at {:.3f} m, body centre {:.3f} m from it at {:.2f} deg from the lowest point; "
-               "start clearance {:.3f} m; climb up to {:.2f} m (required {:.1f} m at {:.1f} deg)",
-               p.middle_axis_height_m, p.offset_m, p.start_angle_rad * kDeg, p.start_clearance_m, p.max_climb_m,
-               p.required_climb_m, p.angle_at_required_climb_rad * kDeg);
+namespace {
 
-  OutputDir out(options.out_dir);
-  const std::filesystem::path grid_dir = out.file("grid/outer.msh").parent_path();
-  grid::GridBuildOptions build_options;
-  build_options.gmsh_messages = options.gmsh_messages;
-  build_options.progress = [](const std::string& line) { spdlog::info("{}", line); };
-  const grid::GridBuild build = grid::build_grid(layout, grid::preset_sizes(*preset), *mode, grid_dir, build_options);
-
-  // Read every file back and check it as libmgfv will see it.
-  const auto check_start = Clock::now();
+// Every domain's file read back and checked as libmgfv will see it; the walls for the picture.
+struct ReadBack {
   std::array<DomainResult, grid::kDomainCount> results;
   std::vector<grid::TaggedTriangles> walls;
+};
+
+ReadBack read_back(const grid::GridBuild& build) {
+  ReadBack rb;
+  auto& results = rb.results;
+  auto& walls = rb.walls;
   for (int d = 0; d < grid::kDomainCount; ++d) {
     DomainResult& r = results[static_cast<std::size_t>(d)];
     r.file = build.domains[static_cast<std::size_t>(d)];
@@ -206,8 +187,17 @@ int run_mesh(const MeshOptions& options) {
       walls.push_back(std::move(w));
     }
   }
-  const double check_seconds = std::chrono::duration<double>(Clock::now() - check_start).count();
+  return rb;
+}
 
+struct Seconds {
+  double check = 0.0, total = 0.0;
+};
+
+// mesh_report.json; returns the total cell count.
+long long write_report(const CaseFile& c, const MeshOptions& options, const grid::GridLayout& layout,
+                       const grid::GridBuild& build, const ReadBack& rb, const Seconds& seconds, const OutputDir& out) {
+  const auto& results = rb.results;
   long long total = 0;
   int smallest = 0, worst = 0;
   for (int d = 0; d < grid::kDomainCount; ++d) {
@@ -250,28 +240,65 @@ int run_mesh(const MeshOptions& options) {
                        {"middle", grid::Table2::middle},
                        {"body", grid::Table2::body},
                        {"each_propeller", grid::Table2::propeller}};
-  const double total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   j["seconds"] = {{"geometry", build.geometry_seconds},
                   {"mesh", build.mesh_seconds},
                   {"write", build.write_seconds},
-                  {"read_and_check", check_seconds},
-                  {"total", total_seconds}};
+                  {"read_and_check", seconds.check},
+                  {"total", seconds.total}};
   write_json(report, j);
+
+  return total;
+}
+
+}  // namespace
+
+int run_mesh(const MeshOptions& options) {
+  const auto start = Clock::now();
+  CaseFile c = options.case_path ? CaseFile::from_file(*options.case_path)
+                                 : CaseFile::from_string(default_flight_case, "embedded default case alt12.toml");
+  c.apply_overrides(options.overrides);
+  const MeshCase m = read_mesh_case(c);
+  const FigureDisplay display = open_figure_display("mesh", options.figures);
+  const auto preset = grid::parse_preset(options.preset);
+  const auto mode = grid::parse_aero_mode(options.aero);
+  if (!preset) throw CaseError(fmt::format("--preset {}: expected tiny, coarse or paper", options.preset));
+  if (!mode) throw CaseError(fmt::format("--aero {}: expected blades or disk", options.aero));
+  const grid::GridLayout layout = case_layout(m, c.source());
+  const grid::Placement& p = layout.placement;
+  spdlog::info("case: {}; preset {}, aero {}", c.source(), options.preset, options.aero);
+  spdlog::info("placement: middle axis at {:.3f} m, body centre {:.3f} m from it at {:.2f} deg from the lowest point; "
+               "start clearance {:.3f} m; climb up to {:.2f} m (required {:.1f} m at {:.1f} deg)",
+               p.middle_axis_height_m, p.offset_m, p.start_angle_rad * kDeg, p.start_clearance_m, p.max_climb_m,
+               p.required_climb_m, p.angle_at_required_climb_rad * kDeg);
+
+  OutputDir out(options.out_dir);
+  const std::filesystem::path grid_dir = out.file("grid/outer.msh").parent_path();
+  grid::GridBuildOptions build_options;
+  build_options.gmsh_messages = options.gmsh_messages;
+  build_options.progress = [](const std::string& line) { spdlog::info("{}", line); };
+  const grid::GridBuild build = grid::build_grid(layout, grid::preset_sizes(*preset), *mode, grid_dir, build_options);
+
+  Seconds seconds;
+  const auto check_start = Clock::now();
+  const ReadBack rb = read_back(build);
+  seconds.check = seconds_since(check_start);
+  seconds.total = seconds_since(start);
+  const long long total = write_report(c, options, layout, build, rb, seconds, out);
 
   grid::PictureView view;
   view.aircraft_centre = layout.centre_of_mass;
   view.aircraft_size_m = layout.geometry.envelope_m.maxCoeff();
   view.rotor_centre = layout.props[4].centre;  // propeller 5, front port upper
   view.rotor_radius_m = layout.geometry.rotor.radius_m;
-  if (display.drawing()) grid::write_surface_png(walls, view, out.file("aircraft_surface.png"));
+  if (display.drawing()) grid::write_surface_png(rb.walls, view, out.file("aircraft_surface.png"));
   out.commit();
 
   spdlog::info("{:>8} {:>10}  {}", "domain", "cells", "smallest cell / worst quality");
-  for (const auto& r : results) {
+  for (const auto& r : rb.results) {
     spdlog::info("{:>8} {:>10}  {:.4g} m / {:.3f}", r.file.name, r.file.cells, r.metrics.smallest_cell_m,
                  r.metrics.worst_quality);
   }
-  spdlog::info("{:>8} {:>10}  in {:.1f} s -> {}", "total", total, total_seconds, out.final_path().string());
+  spdlog::info("{:>8} {:>10}  in {:.1f} s -> {}", "total", total, seconds.total, out.final_path().string());
   return ok;
 }
 
