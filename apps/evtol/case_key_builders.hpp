@@ -28,22 +28,22 @@ inline Bounds whole_between(long lo, long hi) {
 }
 
 inline KeySpec number(std::string name, std::string unit, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
-  return KeySpec{std::move(name), KeyKind::number, std::move(unit), std::move(b), {}, r, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::number, std::move(unit), std::move(b), {}, r, std::move(what), false, {}};
 }
 inline KeySpec integer(std::string name, Bounds b, std::string what, OnRestart r = OnRestart::refuse) {
-  return KeySpec{std::move(name), KeyKind::integer, "", std::move(b), {}, r, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::integer, "", std::move(b), {}, r, std::move(what), false, {}};
 }
 inline KeySpec vector3(std::string name, std::string unit, Bounds b, std::string what) {
-  return KeySpec{std::move(name), KeyKind::vector3, std::move(unit), std::move(b), {}, OnRestart::refuse, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::vector3, std::move(unit), std::move(b), {}, OnRestart::refuse, std::move(what), false, {}};
 }
 inline KeySpec boolean(std::string name, std::string what) {
-  return KeySpec{std::move(name), KeyKind::boolean, "", Bounds{}, {}, OnRestart::refuse, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::boolean, "", Bounds{}, {}, OnRestart::refuse, std::move(what), false, {}};
 }
 inline KeySpec choice(std::string name, std::vector<std::string> choices, std::string what) {
-  return KeySpec{std::move(name), KeyKind::choice, "", Bounds{}, std::move(choices), OnRestart::refuse, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::choice, "", Bounds{}, std::move(choices), OnRestart::refuse, std::move(what), false, {}};
 }
 inline KeySpec text(std::string name, std::string what) {
-  return KeySpec{std::move(name), KeyKind::text, "", Bounds{}, {}, OnRestart::refuse, std::move(what)};
+  return KeySpec{std::move(name), KeyKind::text, "", Bounds{}, {}, OnRestart::refuse, std::move(what), false, {}};
 }
 
 /// The inner schemes' names, for the choices of the keys that pick one.

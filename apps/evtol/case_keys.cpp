@@ -154,7 +154,7 @@ std::vector<KeySpec> make_keys() {
   k.push_back(integer("cfd.checkpoint_every", whole_from(0), "flow steps between checkpoints (0: none)", R::may_change));
   // [propcal]
   k.push_back(KeySpec{"propcal.speed_ratios", KeyKind::numbers, "", above_open(0.0, 3.0, "a ratio in (0, 3]"),
-                      std::vector<std::string>{}, R::not_flown, "the speeds run, as fractions of the hover speed"});
+                      std::vector<std::string>{}, R::not_flown, "the speeds run, as fractions of the hover speed", false, {}});
   k.push_back(number("propcal.rotor_turn_deg", "deg", above_open(0.0, 90.0, "an angle in (0, 90] deg"),
                      "rotor turn per flow step", R::not_flown));
   k.push_back(number("propcal.spinup_revolutions", "", non_negative(), "turned while the speed ramps up", R::not_flown));
