@@ -115,6 +115,7 @@ if(DOXYGEN_FOUND)
                    ${PROJECT_SOURCE_DIR}/libmgfv/include ${PROJECT_SOURCE_DIR}/libsliding/include
                    ${PROJECT_SOURCE_DIR}/libflight/include ${PROJECT_SOURCE_DIR}/libio/include
                    ${PROJECT_SOURCE_DIR}/libgrid/include ${PROJECT_SOURCE_DIR}/libfsi/include
+                   ${PROJECT_SOURCE_DIR}/libcommon/include
                    COMMENT "the API reference of the libraries (build/<preset>/docs/html)")
 endif()
 
