@@ -37,7 +37,7 @@ class VtkSeries {
   VtkSeries(const VtkSeries&) = delete;
   VtkSeries& operator=(const VtkSeries&) = delete;
 
-  /// Writes flow/step_<step>.vtu or .vtm (six digits) into `folder` (creating flow/).
+  /// Writes flow/step_NNNNNN.vtu or .vtm (the step in six digits) into `folder` (creating flow/).
   void write(const std::filesystem::path& folder, int step, double t, const Eigen::Matrix3Xd& nodes, const evtol::mgfv::States& q,
              const evtol::mgfv::IdealGas& gas);
   /// Sets the grids' nodes and cell data without writing (for pictures of them).
