@@ -178,7 +178,14 @@ std::vector<std::string> CaseFile::table_names(const std::string& section) const
     }
     if (node == nullptr || !node->is_table()) continue;
     for (const auto& [k, v] : *node->as_table()) {
-      if (v.is_table()) names.emplace(k.str());
+      if (!v.is_table()) continue;
+      // A key is addressed by its dotted path, so a quoted name with a dot in it ("a.b") could
+      // never be told from a nested table: refused where the case names it.
+      if (k.str().find('.') != std::string_view::npos) {
+        throw CaseError(fmt::format("{}:{}: table name \"{}\" in [{}]: a name may not contain a dot", layer.source,
+                                    k.source().begin.line, k.str(), section));
+      }
+      names.emplace(k.str());
     }
   }
   return {names.begin(), names.end()};

@@ -46,6 +46,9 @@ evtol_cli_test("mixed cells on a deforming grid" CODE 0 OUT ${_work}/mixed
                      --set mesh.cells=[4,3,3] --set time.end_time=0.1 --out ${_work}/mixed)
 
 # Bad input: exit 2, nothing written.
+evtol_cli_test("refuses a table name with a dot in it" CODE 2 OUT ${_work}/bad-dotted
+                REGEX "dotted_name\\.toml:8: table name \"x\\.min\" in \\[boundary\\]: a name may not contain a dot"
+                ARGS flow ${_cases}/dotted_name.toml --out ${_work}/bad-dotted)
 evtol_cli_test("refuses a condition for a tag the mesh lacks" CODE 2 OUT ${_work}/bad-tag
                 REGEX "unknown_tag\\.toml:4: key 'boundary\\.wing': a boundary condition for tag 'wing', which the mesh lacks"
                 ARGS flow ${_cases}/unknown_tag.toml --out ${_work}/bad-tag)
