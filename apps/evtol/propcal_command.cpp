@@ -171,10 +171,10 @@ struct PropcalGrid {
 };
 
 ordered_json propcal_json(const CaseFile& c, const std::string& preset, const MeshCase& m, const grid::GridLayout& layout,
-                          const PropcalGrid& g, const fsi::PropellerTest& test, double hover,
-                          const std::vector<RunSummary>& runs, const fsi::PropellerLawFit& fit, double wall) {
+                          const PropcalGrid& g, const fsi::PropellerTest& test, const fsi::PropellerTestSettings& ts,
+                          double hover, const std::vector<RunSummary>& runs, const fsi::PropellerLawFit& fit,
+                          double wall) {
   const fsi::CfdSettings& cs = m.cfd.settings;
-  const fsi::PropellerTestSettings ts = test_settings(m);
   const PropcalRun& pc = m.propcal;
   const double rho = cs.units.density_kgpm3;
   ordered_json j;
@@ -256,16 +256,16 @@ int run_propcal(const PropcalOptions& options) {
   grid::GridBuildOptions build_options;
   build_options.progress = [](const std::string& line) { spdlog::debug("{}", line); };
   g.build = grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, g.dir, build_options);
+  const fsi::PropellerTestSettings ts = test_settings(m);
   fsi::PropellerTest test = [&] {
     try {
       return fsi::PropellerTest(fsi::propeller_tree(g.dir, cs.units.length_m, g.build.prop.centre, g.build.prop.axis),
-                                g.build.prop.centre, grid::spin_axis(1), test_settings(m));
+                                g.build.prop.centre, grid::spin_axis(1), ts);
     } catch (const std::invalid_argument& e) {
       throw CaseError(fmt::format("{}: [propcal] {}", c.source(), e.what()));
     }
   }();
   const int steps = test.steps_for(hover);
-  const fsi::PropellerTestSettings ts = test_settings(m);
   spdlog::info("{} cells (far field {}, propeller {}); {} runs of {} flow steps ({:g} deg each, {:g} revolutions, "
                "spin-up {:g}, the last {:g} averaged); hover speed {:.2f} rad/s",
                test.cells(), g.build.far_field_file.cells, g.build.prop_file.cells, pc.speed_ratios.size(), steps,
@@ -289,7 +289,7 @@ int run_propcal(const PropcalOptions& options) {
   write_steps_csv(out.file("propcal_steps.csv"), runs);
   if (display.drawing()) write_figure(out.file("propcal.png"), runs);
   const double wall = seconds_since(start);
-  write_json(out.file("propcal.json"), propcal_json(c, options.preset, m, layout, g, test, hover, runs, fit, wall));
+  write_json(out.file("propcal.json"), propcal_json(c, options.preset, m, layout, g, test, ts, hover, runs, fit, wall));
   out.commit();
   log_table(runs, fit);
   spdlog::info("wrote {} in {:.1f} s", out.final_path().string(), wall);
