@@ -1,5 +1,6 @@
 #include "mgfv/euler_operator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -15,6 +16,9 @@ namespace evtol::mgfv {
 namespace {
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
+
+// The least fraction of a cell's density and pressure that its MUSCL face states keep.
+constexpr double kPositivityFloor = 0.1;
 
 // The sign with which face f counts for cell c: +1 for its owner (the area vector points out
 // of it), -1 for its neighbour.
@@ -121,6 +125,7 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
   area_.resize(static_cast<std::size_t>(nf));
   vgn_.resize(static_cast<std::size_t>(nf));
   unit_.conservativeResize(3, nf);
+  if (face_velocity_.cols() > 0) face_velocity_.conservativeResize(3, nf);
   for (std::int32_t k = 0; k < m; ++k) {
     const std::int32_t f = own_faces_ + k;
     g.mean_area.col(f) = cf.mean_area.col(k);
@@ -134,6 +139,9 @@ void EulerOperator::set_coupling_faces(const CouplingFaces& cf) {
       unit_.col(f) = cf.mean_area.col(k) / a;
       vgn_[f] = cf.swept[k] / (dt_ * a);
     }
+    // A sub-face belongs to two grids that slide past each other: only its normal motion is
+    // shared by both, so the low-Mach fix measures the flow against that (docs/method-notes.md §3).
+    if (face_velocity_.cols() > 0) face_velocity_.col(f) = vgn_[f] * unit_.col(f);
   }
   coupled_ = true;
   fluxes_ready_ = false;
@@ -164,6 +172,12 @@ void EulerOperator::begin_step(const NodePositions& old_nodes, const NodePositio
       unit_.col(f) = geometry_.mean_area.col(f) / a;
       vgn_[f] = geometry_.swept[f] / (dt * a);
     }
+  }
+  const bool moving = old_nodes.cols() > 0 && !(old_nodes.array() == new_nodes.array()).all();
+  if (settings_.roe.low_mach == LowMach::lmroe && moving) {
+    face_velocity_ = face_velocities(topology_, old_nodes, new_nodes, dt);
+  } else {
+    face_velocity_.resize(3, 0);
   }
 }
 
@@ -323,7 +337,16 @@ Primitive EulerOperator::reconstruct(std::int32_t c, std::int32_t f) const {
     for (int v = 0; v < 5; ++v) {
       w[v] += psi_(v, c) * (grad_(v, c) * r.x() + grad_(5 + v, c) * r.y() + grad_(10 + v, c) * r.z());
     }
-    if (!(w[0] > 0.0) || !(w[4] > 0.0)) w = w0;  // keep the face states physical
+    // The positivity limit: the increment scaled back so that the face's density and
+    // pressure keep at least kPositivityFloor of the cell's (a smooth limit, not a switch to
+    // first order; the cell values are positive, flux_level_primitives checks them).
+    double scale = 1.0;
+    for (const int v : {0, 4}) {
+      const double drop = w0[v] - w[v];
+      const double room = (1.0 - kPositivityFloor) * w0[v];
+      if (drop > room) scale = std::min(scale, room / drop);
+    }
+    if (scale < 1.0) w = w0 + scale * (w - w0);
   }
   return Primitive{w[0], Eigen::Vector3d(w[1], w[2], w[3]), w[4]};
 }
@@ -357,8 +380,9 @@ Primitive EulerOperator::boundary_state(const Primitive& in, const BoundaryCondi
   return b;
 }
 
-void EulerOperator::face_fluxes(std::int32_t begin, std::int32_t end) {
+void EulerOperator::face_fluxes(std::int32_t begin, std::int32_t end, bool decide) {
   const auto& t = topology_;
+  const bool own_velocity = face_velocity_.cols() > 0;
 #pragma omp parallel for schedule(static)
   for (std::int32_t f = begin; f < end; ++f) {
     if (area_[f] == 0.0) {
@@ -368,14 +392,15 @@ void EulerOperator::face_fluxes(std::int32_t begin, std::int32_t end) {
     const Eigen::Vector3d unit = unit_.col(f);
     const std::int32_t o = t.owner[f], nb = t.neighbour[f];
     const Primitive left = reconstruct(o, f);
+    const Eigen::Vector3d vg = own_velocity ? Eigen::Vector3d(face_velocity_.col(f)) : Eigen::Vector3d(vgn_[f] * unit);
     Conserved flux;
     if (nb >= 0) {
-      flux = roe_flux(settings_.gas, left, reconstruct(nb, f), unit, vgn_[f], settings_.roe);
+      flux = face_flux(settings_.gas, left, reconstruct(nb, f), unit, vgn_[f], vg, settings_.roe, flux_choice_[f], decide);
     } else {
       bool physical = false;
       const Primitive b = boundary_state(left, conditions_[t.boundary_tag[f]], unit, vgn_[f], physical);
       flux = physical ? settings_.gas.moving_normal_flux(b, unit, vgn_[f])
-                      : roe_flux(settings_.gas, left, b, unit, vgn_[f], settings_.roe);
+                      : face_flux(settings_.gas, left, b, unit, vgn_[f], vg, settings_.roe, flux_choice_[f], decide);
     }
     face_work_.col(f) = (dt_ * area_[f]) * flux;
   }
@@ -412,10 +437,16 @@ void EulerOperator::residual(const States& q, States& r) {
   const auto& g = geometry_;
   const std::int32_t n = t.cells, nf = t.faces();
   face_work_.resize(5, nf);
-  face_fluxes(0, own_faces_);
+  // The flux choice goes with the limiters: made where they are computed, held where they are.
+  const bool decide = !limiter_frozen_ || flux_choice_.size() != static_cast<std::size_t>(nf);
+  if (decide) flux_choice_.assign(static_cast<std::size_t>(nf), FaceFlux::roe);
+  face_fluxes(0, own_faces_, decide);
   lap(times_.own_fluxes);
-  face_fluxes(own_faces_, nf);
+  face_fluxes(own_faces_, nf, decide);
   lap(times_.coupling_fluxes);
+  if (decide) {
+    hlle_faces_ = static_cast<std::int32_t>(std::count(flux_choice_.begin(), flux_choice_.end(), FaceFlux::hlle));
+  }
   r.resize(5, n);
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {
@@ -485,7 +516,7 @@ std::size_t EulerOperator::bytes() const {
   return vec(t.owner) + vec(t.neighbour) + vec(t.boundary_tag) + vec(t.tri_offset) + vec(t.tris) +
          vec(t.cell_reference_node) + vec(t.cell_face_offset) + vec(t.cell_faces) + mat(g.mean_area) + vec(g.swept) +
          mat(g.face_centre) + vec(g.volume_old) + vec(g.volume_new) + vec(g.volume_half) + mat(g.cell_centre) +
-         vec(area_) + vec(vgn_) + vec(wave_states_) + mat(unit_) + mat(q_old_) + mat(source_) + mat(w_) + mat(face_work_) + mat(grad_) +
+         vec(area_) + vec(vgn_) + vec(wave_states_) + mat(unit_) + mat(face_velocity_) + vec(flux_choice_) + mat(q_old_) + mat(source_) + mat(w_) + mat(face_work_) + mat(grad_) +
          mat(psi_);
 }
 

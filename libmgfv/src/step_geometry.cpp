@@ -26,7 +26,28 @@ std::vector<double> cell_volumes(const SolverTopology& t, const NodePositions& x
   return v;
 }
 
+// The area-weighted centroid of face f's triangles at one level.
+Eigen::Vector3d face_centroid(const SolverTopology& t, std::int32_t f, const NodePositions& x) {
+  double area_sum = 0.0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (std::int32_t k = t.tri_offset[f]; k < t.tri_offset[f + 1]; ++k) {
+    const auto& tri = t.tris[k];
+    const double a = triangle_area_vector(x.col(tri[0]), x.col(tri[1]), x.col(tri[2])).norm();
+    centre += a * (x.col(tri[0]) + x.col(tri[1]) + x.col(tri[2])) / 3.0;
+    area_sum += a;
+  }
+  return centre / area_sum;
+}
+
 }  // namespace
+
+Eigen::Matrix3Xd face_velocities(const SolverTopology& t, const NodePositions& x0, const NodePositions& x1,
+                                 double dt) {
+  Eigen::Matrix3Xd v(3, t.faces());
+#pragma omp parallel for schedule(static)
+  for (std::int32_t f = 0; f < t.faces(); ++f) v.col(f) = (face_centroid(t, f, x1) - face_centroid(t, f, x0)) / dt;
+  return v;
+}
 
 StepGeometry step_geometry(const SolverTopology& t, const NodePositions& x0, const NodePositions& x1) {
   StepGeometry g;
@@ -36,19 +57,14 @@ StepGeometry step_geometry(const SolverTopology& t, const NodePositions& x0, con
   g.face_centre.setZero(3, nf);
   const NodePositions xh = 0.5 * (x0 + x1);
   for (std::int32_t f = 0; f < t.faces(); ++f) {
-    double area_sum = 0.0;
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (std::int32_t k = t.tri_offset[f]; k < t.tri_offset[f + 1]; ++k) {
       const auto& tri = t.tris[k];
       const SpaceTimeArea st = space_time_triangle(x0.col(tri[0]), x0.col(tri[1]), x0.col(tri[2]), x1.col(tri[0]),
                                                    x1.col(tri[1]), x1.col(tri[2]));
       g.mean_area.col(f) += st.mean_area;
       g.swept[f] += st.swept_volume;
-      const double a = triangle_area_vector(xh.col(tri[0]), xh.col(tri[1]), xh.col(tri[2])).norm();
-      centre += a * (xh.col(tri[0]) + xh.col(tri[1]) + xh.col(tri[2])) / 3.0;
-      area_sum += a;
     }
-    g.face_centre.col(f) = centre / area_sum;
+    g.face_centre.col(f) = face_centroid(t, f, xh);
   }
   g.volume_old = cell_volumes(t, x0);
   g.volume_new = cell_volumes(t, x1);

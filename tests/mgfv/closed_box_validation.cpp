@@ -89,6 +89,7 @@ struct WallFlux {
   std::vector<Eigen::Vector3d> force = std::vector<Eigen::Vector3d>(6, Eigen::Vector3d::Zero());  // per tag, H_mom / dt
   double worst_energy_vs_momentum = 0.0;  // max_f |H_E - (H_mom . n) v_gn| / max_f |H_E|
   double largest_energy = 0.0;
+  int hlle = 0;  // faces whose flux is HLLE's
 };
 
 WallFlux first_order_wall_fluxes(const evtol::mgfv::EulerOperator& op, const States& q) {
@@ -109,7 +110,11 @@ WallFlux first_order_wall_fluxes(const evtol::mgfv::EulerOperator& op, const Sta
     const evtol::mgfv::Primitive in = gas.primitive(0.5 * (op.old_state().col(o) + q.col(o)));
     evtol::mgfv::Primitive ghost = in;
     ghost.u = in.u - 2.0 * (in.u.dot(n) - vgn) * n;
-    const evtol::mgfv::Conserved h = (op.dt() * area) * evtol::mgfv::roe_flux(gas, in, ghost, n, vgn, settings.roe);
+    // Roe's flux, or HLLE where Roe's star states are not physical, as the operator decides.
+    evtol::mgfv::FaceFlux choice = evtol::mgfv::FaceFlux::roe;
+    const evtol::mgfv::Conserved h =
+        (op.dt() * area) * evtol::mgfv::face_flux(gas, in, ghost, n, vgn, vgn * n, settings.roe, choice, true);
+    out.hlle += choice == evtol::mgfv::FaceFlux::hlle ? 1 : 0;
     out.sum.mass += h[0];
     out.sum.energy += h[4];
     // The flux of a slip wall is pressure alone, [0, p* n, p* v_gn] (docs/method-notes.md §5): the

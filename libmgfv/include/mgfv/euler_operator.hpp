@@ -128,6 +128,11 @@ class EulerOperator {
   /// in [0, 1] (1: unlimited; all 1 for first order or Limiter::none).
   [[nodiscard]] const Eigen::Matrix<double, 5, Eigen::Dynamic>& limiter_values() const { return psi_; }
 
+  /// Faces whose flux the last residual() took from HLLE instead of Roe (the positivity
+  /// fallback, RoeSettings::positivity_fallback). The choice is made with the limiters and held
+  /// with them while they are frozen, so that R stays smooth in q while an inner loop converges.
+  [[nodiscard]] std::int32_t hlle_faces() const { return hlle_faces_; }
+
   /// Local pseudo time steps cfl V / Σ_f (|θ| + c)|S̄| at the half level of q.
   void pseudo_time_steps(const States& q, double cfl, std::vector<double>& dtau) const;
 
@@ -196,7 +201,7 @@ class EulerOperator {
   void flux_level_primitives(const States& q);
   void gradients();
   void limiters();
-  void face_fluxes(std::int32_t begin, std::int32_t end);
+  void face_fluxes(std::int32_t begin, std::int32_t end, bool decide);
   void green_gauss_gradients();
   void least_squares_gradients();
   [[nodiscard]] Primitive reconstruct(std::int32_t cell, std::int32_t face) const;
@@ -218,9 +223,15 @@ class EulerOperator {
   double dt_ = 0.0;
   States q_old_;
   States source_;
-  // Per face, fixed over the step: |S̄|, its unit normal and the normal grid speed.
+  // Per face, fixed over the step: |S̄|, its unit normal and the normal grid speed; with the
+  // low-Mach fix on a moving grid, the grid velocity (else empty: v_gn n is used).
   std::vector<double> area_, vgn_;
   Eigen::Matrix3Xd unit_;
+  Eigen::Matrix3Xd face_velocity_;
+  // Per face, the flux chosen when the limiters were last computed (FaceFlux), and the count of
+  // HLLE faces among them.
+  std::vector<FaceFlux> flux_choice_;
+  std::int32_t hlle_faces_ = 0;
   // Work arrays at the flux level: primitives (rho, u, v, w, p), their gradients and limiters;
   // per face, the values gathered by the cells (face state for Green–Gauss, then fluxes).
   Eigen::Matrix<double, 5, Eigen::Dynamic> w_;

@@ -13,9 +13,21 @@
 // waves only; the contact and shear waves keep |theta|, so that contacts and slip surfaces
 // moving with the face stay exact (a fix on them would smear every contact at low Mach).
 //
+// Two options (RoeSettings, docs/method-notes.md §3):
+// - Rieper's low-Mach fix (LMRoe, J. Comput. Phys. 230, 2011): the normal-velocity jump in the
+//   two acoustic wave strengths is scaled by z = min(1, max(z_min, M_L, M_R)), so that the
+//   dissipation on it scales with the flow speed instead of the speed of sound as M -> 0
+//   (plain Roe's pressure field then holds fluctuations of order M instead of M^2). M is the
+//   Mach number of the flow relative to the face, |u - v_g| / c with v_g the face's grid
+//   velocity, so that the scheme is the same in any frame the grid translates in.
+// - Einfeldt's positivity (J. Comput. Phys. 92, 1991): Roe's linearisation can put a negative
+//   density or pressure in its intermediate states (a strong expansion); face_flux() checks them
+//   and takes the HLLE flux with Einfeldt's wave speeds there, which is positively conservative.
+//
 // Header-only and inline: fixed-size Eigen objects, no heap, three square roots per call.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -23,11 +35,32 @@
 
 namespace evtol::mgfv {
 
+/// The low-Mach treatment of Roe's dissipation.
+enum class LowMach : std::uint8_t {
+  none,   // plain Roe
+  lmroe,  // Rieper's fix: the acoustic waves' normal-velocity jump scaled by z (file comment)
+};
+
 struct RoeSettings {
   /// Harten's delta0: |lambda| -> (lambda^2 + delta^2) / (2 delta) where |lambda| < delta,
   /// delta = entropy_fix * (|theta~| + c~), applied to the acoustic waves. 0 turns it off.
   double entropy_fix = 0.1;
+  LowMach low_mach = LowMach::none;
+  /// z_min, the lower cut-off of Rieper's z: the fix acts fully down to this Mach number and
+  /// holds z there below it (z = 0 would leave a still gas's normal-velocity jumps undamped).
+  /// 0.01 keeps it working in a rotor's wake at M 0.03 (SU2's default is 0.05).
+  double low_mach_cutoff = 0.01;
+  /// The HLLE flux where Roe's intermediate states leave the physical set (file comment).
+  bool positivity_fallback = true;
 };
+
+/// Rieper's z of two states relative to a face moving with grid velocity v_g (file comment).
+[[nodiscard]] inline double low_mach_scale(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                           const Eigen::Vector3d& grid_velocity, double cutoff) {
+  const double ml = (left.u - grid_velocity).norm() / gas.sound_speed(left);
+  const double mr = (right.u - grid_velocity).norm() / gas.sound_speed(right);
+  return std::min(1.0, std::max(cutoff, std::max(ml, mr)));
+}
 
 /// Roe-averaged state of two primitive states.
 struct RoeAverage {
@@ -68,11 +101,15 @@ struct RoeAverage {
 }
 
 /// Numerical flux per unit area through a face of unit normal n (pointing from left, the owner,
-/// to right) moving with normal speed grid_normal_speed: an approximation of F_n - v_gn q.
-/// Multiply by the face area and the time step outside.
-[[nodiscard]] inline Conserved roe_flux(const IdealGas& gas, const Primitive& left,
-                                        const Primitive& right, const Eigen::Vector3d& n,
-                                        double grid_normal_speed, const RoeSettings& settings = {}) {
+/// to right) moving with normal speed grid_normal_speed and grid velocity grid_velocity (used by
+/// the low-Mach fix only; its normal part is grid_normal_speed): an approximation of
+/// F_n - v_gn q. Multiply by the face area and the time step outside. With `star_physical`,
+/// also says whether Roe's two intermediate states q_L + alpha_1 r_1 and q_R - alpha_5 r_5 (of the
+/// unscaled wave strengths) have a positive density and pressure.
+[[nodiscard]] inline Conserved roe_flux(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                        const Eigen::Vector3d& n, double grid_normal_speed,
+                                        const Eigen::Vector3d& grid_velocity, const RoeSettings& settings,
+                                        bool* star_physical = nullptr) {
   const RoeAverage a = roe_average(gas, left, right);
   const double un = a.u.dot(n);
   const double theta = un - grid_normal_speed;
@@ -88,10 +125,30 @@ struct RoeAverage {
   const Eigen::Vector3d dut = du - dun * n;  // tangential velocity jump (shear waves)
   const double inv_c2 = 1.0 / a.c2;
   const double rcdun = a.rho * a.c * dun;
+  const double z = settings.low_mach == LowMach::lmroe
+                       ? low_mach_scale(gas, left, right, grid_velocity, settings.low_mach_cutoff)
+                       : 1.0;
 
-  // |lambda_k| alpha_k for the acoustic waves, the entropy wave and the shear pair.
-  const double w1 = abs1 * 0.5 * (dp - rcdun) * inv_c2;
-  const double w5 = abs5 * 0.5 * (dp + rcdun) * inv_c2;
+  if (star_physical != nullptr) {
+    // The star states of the linearised Riemann problem: [1, u~ -+ c~ n, H~ -+ c~ u~n] alpha.
+    const auto physical = [&gas](const Conserved& q) {
+      return q[0] > 0.0 && (gas.gamma - 1.0) * (q[4] - 0.5 * q.segment<3>(1).squaredNorm() / q[0]) > 0.0;
+    };
+    const auto wave = [&a, un, &n](double alpha, double sign) {
+      Conserved r;
+      r << 1.0, a.u + sign * a.c * n, a.H + sign * a.c * un;
+      return Conserved(alpha * r);
+    };
+    const double alpha1 = 0.5 * (dp - rcdun) * inv_c2;
+    const double alpha5 = 0.5 * (dp + rcdun) * inv_c2;
+    *star_physical = physical(gas.conserved(left) + wave(alpha1, -1.0)) &&
+                     physical(gas.conserved(right) - wave(alpha5, 1.0));
+  }
+
+  // |lambda_k| alpha_k for the acoustic waves (the normal-velocity jump scaled by z), the
+  // entropy wave and the shear pair.
+  const double w1 = abs1 * 0.5 * (dp - z * rcdun) * inv_c2;
+  const double w5 = abs5 * 0.5 * (dp + z * rcdun) * inv_c2;
   const double w2 = abs2 * (drho - dp * inv_c2);
   const double ws = abs2 * a.rho;
 
@@ -106,6 +163,55 @@ struct RoeAverage {
 
   return 0.5 * (gas.moving_normal_flux(left, n, grid_normal_speed) +
                 gas.moving_normal_flux(right, n, grid_normal_speed) - d);
+}
+
+/// Roe's flux on a face whose grid velocity is its normal motion alone, v_g = v_gn n.
+[[nodiscard]] inline Conserved roe_flux(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                        const Eigen::Vector3d& n, double grid_normal_speed,
+                                        const RoeSettings& settings = {}) {
+  return roe_flux(gas, left, right, n, grid_normal_speed, grid_normal_speed * n, settings);
+}
+
+/// The HLLE flux (Harten, Lax and van Leer with Einfeldt's wave speeds) through a moving face:
+/// S_L = min(theta_L - c_L, theta~ - c~), S_R = max(theta_R + c_R, theta~ + c~) relative to
+/// the face, F = (S_R+ F_L - S_L- F_R + S_R+ S_L- (q_R - q_L)) / (S_R+ - S_L-) with
+/// S_L- = min(S_L, 0), S_R+ = max(S_R, 0) and F = F_n - v_gn q. Positively conservative.
+[[nodiscard]] inline Conserved hlle_flux(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                         const Eigen::Vector3d& n, double grid_normal_speed) {
+  const RoeAverage a = roe_average(gas, left, right);
+  const double theta = a.u.dot(n) - grid_normal_speed;
+  const double sl = std::min(left.u.dot(n) - grid_normal_speed - gas.sound_speed(left), theta - a.c);
+  const double sr = std::max(right.u.dot(n) - grid_normal_speed + gas.sound_speed(right), theta + a.c);
+  const double bl = std::min(sl, 0.0), br = std::max(sr, 0.0);
+  const Conserved fl = gas.moving_normal_flux(left, n, grid_normal_speed);
+  const Conserved fr = gas.moving_normal_flux(right, n, grid_normal_speed);
+  if (br - bl <= 0.0) return 0.5 * (fl + fr);  // both speeds zero: no wave, equal states
+  return (br * fl - bl * fr + br * bl * (gas.conserved(right) - gas.conserved(left))) / (br - bl);
+}
+
+/// Which flux a face takes.
+enum class FaceFlux : std::uint8_t { roe, hlle };
+
+/// The flux of a face by Roe's scheme or, where `choice` is hlle, by HLLE. With `decide`, the
+/// choice is made first: hlle where settings.positivity_fallback is set and Roe's intermediate
+/// states are not physical, roe otherwise. Without it, the choice given is kept (the switch
+/// held, as the limiters are, while an inner loop converges).
+[[nodiscard]] inline Conserved face_flux(const IdealGas& gas, const Primitive& left, const Primitive& right,
+                                         const Eigen::Vector3d& n, double grid_normal_speed,
+                                         const Eigen::Vector3d& grid_velocity, const RoeSettings& settings,
+                                         FaceFlux& choice, bool decide) {
+  if (decide) {
+    if (!settings.positivity_fallback) {
+      choice = FaceFlux::roe;
+    } else {
+      bool physical = true;
+      const Conserved roe = roe_flux(gas, left, right, n, grid_normal_speed, grid_velocity, settings, &physical);
+      choice = physical ? FaceFlux::roe : FaceFlux::hlle;
+      if (physical) return roe;
+    }
+  }
+  return choice == FaceFlux::hlle ? hlle_flux(gas, left, right, n, grid_normal_speed)
+                                  : roe_flux(gas, left, right, n, grid_normal_speed, grid_velocity, settings);
 }
 
 /// What max_wave_speed needs of one side, computed once per cell where many faces share it:

@@ -26,4 +26,10 @@ struct StepGeometry {
 [[nodiscard]] StepGeometry step_geometry(const SolverTopology& topo, const NodePositions& old_nodes,
                                          const NodePositions& new_nodes);
 
+/// Per face, the grid velocity over the step: the displacement of its area-weighted centroid
+/// from t^n to t^{n+1} over dt (the velocity of the face's own frame; for a rigid motion, the
+/// motion of the face's centre). The low-Mach fix measures the flow's Mach number against it.
+[[nodiscard]] Eigen::Matrix3Xd face_velocities(const SolverTopology& topo, const NodePositions& old_nodes,
+                                               const NodePositions& new_nodes, double dt);
+
 }  // namespace evtol::mgfv
