@@ -51,6 +51,32 @@ void runge_kutta_update(EulerOperator& op, States& q, const States& r0, double c
   }
 }
 
+// q += dq, cell by cell, with the increment halved where the full one would leave a density or
+// a pressure below kKeptFraction of the cell's (at most kHalvings times; a state that is still
+// unphysical then is taken, and the operator reports it). An implicit iteration at a large
+// pseudo Courant number can overshoot where a strong wave forms (Toro's test 3 at second
+// order); the states the loop converges to are those of R = 0 whatever the path, so this only
+// keeps the path physical. Returns the cells whose increment was scaled.
+int add_positive_increment(const IdealGas& gas, States& q, const States& dq) {
+  constexpr double kKeptFraction = 0.1;
+  constexpr int kHalvings = 12;
+  int scaled = 0;
+#pragma omp parallel for schedule(static) reduction(+ : scaled)
+  for (Eigen::Index c = 0; c < q.cols(); ++c) {
+    const Conserved now = q.col(c);
+    const double rho = now[0], p = gas.pressure(now);
+    double alpha = 1.0;
+    for (int k = 0; k < kHalvings; ++k) {
+      const Conserved next = now + alpha * dq.col(c);
+      if (next[0] >= kKeptFraction * rho && gas.pressure(next) >= kKeptFraction * p) break;
+      alpha *= 0.5;
+    }
+    if (alpha < 1.0) ++scaled;
+    q.col(c) = now + alpha * dq.col(c);
+  }
+  return scaled;
+}
+
 }  // namespace
 
 InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) {
@@ -97,12 +123,12 @@ InnerReport solve_step(EulerOperator& op, States& q, const DualTimeSettings& s) 
         break;
       case InnerScheme::lu_sgs:
         lu_sgs.update(op, q, r0, s.cfl, q1);
-        q += q1;
+        report.scaled_updates += add_positive_increment(op.settings().gas, q, q1);
         break;
       case InnerScheme::newton_krylov:
         report.residual_evaluations +=
             newton_krylov_update(op, q, r0, s.cfl, s.krylov_dimension, s.krylov_tolerance, lu_sgs, q1).products;
-        q += q1;
+        report.scaled_updates += add_positive_increment(op.settings().gas, q, q1);
         break;
     }
     report.iterations = it + 1;

@@ -6,5 +6,6 @@ evtol_catch_test(mgfv_tests
   LIBS evtol::mgfv LABELS unit)
 evtol_catch_test(mgfv_validation
   SOURCES sod_validation.cpp piston_validation.cpp vortex_validation.cpp closed_box_validation.cpp
+          toro_validation.cpp
   LIBS evtol::mgfv LABELS validation)
 evtol_catch_test(mgfv_disk_validation SOURCES actuator_disk_validation.cpp LIBS evtol::mgfv LABELS slow)

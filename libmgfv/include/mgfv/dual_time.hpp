@@ -14,7 +14,8 @@
 // stops on a relative residual drop, an absolute residual floor (a uniform flow starts at
 // round-off; after `min_iterations`, if set) or an iteration cap. After `freeze_limiter_after`
 // iterations, if set, it holds the limiters for the rest of the step (at their smallest over the
-// last `freeze_limiter_span` iterations).
+// last `freeze_limiter_span` iterations). The implicit schemes' updates are scaled back in a cell
+// where they would take away more than 90 % of its density or pressure (InnerReport::scaled_updates).
 #include <string>
 
 #include "mgfv/euler_operator.hpp"
@@ -56,6 +57,9 @@ struct InnerReport {
   double final_residual = 0.0;  // ... after the last iteration
   int residual_evaluations = 0; // the cost: Runge-Kutta 2 per iteration, LU-SGS 1, Newton-Krylov 1 + products
   InnerStop stop = InnerStop::iteration_cap;
+  // lu_sgs, newton_krylov: cell updates scaled down to keep the density and pressure positive
+  // (over all iterations; 0 in a flow where no iteration overshoots).
+  int scaled_updates = 0;
 };
 
 [[nodiscard]] const char* to_string(InnerStop stop);
