@@ -227,10 +227,10 @@ void EulerOperator::least_squares_gradients() {
   const auto& t = topology_;
   const auto& g = geometry_;
   // Each cell fits its gradient to the differences to its neighbours, weights 1/|d|^2; a
-  // boundary face contributes the cell's mirror image in the face plane: the cell's own state at
-  // a far field, the state with its velocity relative to the face mirrored at a wall or
-  // symmetry plane (the ghost of boundary_state). A uniform flow gets exactly zero gradient
-  // where no wall turns it.
+  // boundary face contributes at a wall or symmetry plane the cell's mirror image in the face
+  // plane, its velocity relative to the face mirrored (the ghost of boundary_state), and at a
+  // far field the far state at the face centre. A uniform flow at the far state gets exactly
+  // zero gradient where no wall turns it.
 #pragma omp parallel for schedule(static)
   for (std::int32_t c = 0; c < n; ++c) {
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
@@ -246,9 +246,19 @@ void EulerOperator::least_squares_gradients() {
       } else {
         if (area_[f] == 0.0) continue;
         const Eigen::Vector3d nn = unit_.col(f);  // out of c, the owner of a boundary face
-        d = 2.0 * (g.face_centre.col(f) - g.cell_centre.col(c)).dot(nn) * nn;
-        if (conditions_[t.boundary_tag[f]].kind != BoundaryKind::far_field) {
+        const BoundaryCondition& bc = conditions_[t.boundary_tag[f]];
+        if (bc.kind != BoundaryKind::far_field) {
+          d = 2.0 * (g.face_centre.col(f) - g.cell_centre.col(c)).dot(nn) * nn;
           dw.segment<3>(1) = -2.0 * (w_.col(c).segment<3>(1).dot(nn) - vgn_[f]) * nn;
+        } else {
+          // The far state at the face centre. A mirror image of the cell itself (no
+          // difference) pinned the normal gradient to zero against a boundary that holds the
+          // far state, and where a far field met a symmetry plane on tetrahedra the scheme grew
+          // an unstable mode at M <= 0.1 (tests/mgfv/low_mach_validation.cpp). The far state,
+          // not the characteristic one of boundary_state: that switches with the sign of the
+          // normal velocity, and on faces the flow runs along, R would not be smooth in q.
+          d = g.face_centre.col(f) - g.cell_centre.col(c);
+          dw << bc.far.rho - w_(0, c), bc.far.u - w_.col(c).segment<3>(1), bc.far.p - w_(4, c);
         }
       }
       const double weight = 1.0 / d.squaredNorm();

@@ -32,6 +32,7 @@
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/mesh_generators.hpp"
+#include "vortex_box.hpp"
 
 namespace {
 
@@ -52,7 +53,7 @@ evtol::mgfv::Primitive exact_vortex(const evtol::mgfv::IdealGas& gas, const Eige
   return evtol::mgfv::Primitive{rho, Eigen::Vector3d(u_inf - a * dy, a * dx, 0.0), rho * temperature};
 }
 
-enum class Cells { hexahedra, tetrahedra, jittered_tetrahedra };
+using Cells = evtol::mgfv::testing::VortexCells;
 
 struct VortexError {
   double l1_rho = 0.0;
@@ -61,12 +62,7 @@ struct VortexError {
 };
 
 VortexError run_vortex(Cells cells, int n, evtol::mgfv::Gradient gradient) {
-  const double h = 2.0 * half_width / n;
-  const Eigen::Vector3d lengths(2.0 * half_width, 2.0 * half_width, 2.0 * h);
-  const Eigen::Vector3d origin(-half_width, -half_width, 0.0);
-  evtol::mgfv::Mesh mesh = cells == Cells::hexahedra ? evtol::mgfv::box_hexahedra(n, n, 2, lengths, origin)
-                                              : evtol::mgfv::box_tetrahedra(n, n, 2, lengths, origin);
-  if (cells == Cells::jittered_tetrahedra) evtol::mgfv::jitter(mesh, 0.2, 11);
+  evtol::mgfv::Mesh mesh = evtol::mgfv::testing::vortex_box(cells, n, half_width);
   const evtol::mgfv::IdealGas gas{};
   const evtol::mgfv::Primitive free_stream{1.0, Eigen::Vector3d(u_inf, 0.0, 0.0), 1.0 / gas.gamma};
   const evtol::mgfv::BoundaryCondition far{evtol::mgfv::BoundaryKind::far_field, free_stream};
