@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "case_keys.hpp"
+#include "flux_choices.hpp"
 #include "inner_scheme_choice.hpp"
 
 namespace evtol::app::key_builders {
@@ -53,5 +54,14 @@ inline std::vector<std::string> inner_schemes() {
   return names;
 }
 
-
+/// The flux and gradient keys of the flow operator under `table` ("solver", "cfd"), read by
+/// read_flux_options (flux_choices.hpp).
+inline void add_flux_keys(std::vector<KeySpec>& k, const std::string& table) {
+  k.push_back(choice(table + ".gradient", choice_names(gradient_names), "the cells' gradients"));
+  k.push_back(choice(table + ".low_mach", choice_names(low_mach_names),
+                     "Roe's dissipation at low Mach: plain, or Rieper's fix (lmroe)"));
+  k.push_back(number(table + ".low_mach_cutoff", "", above_open(0.0, 1.0, "a number in (0, 1]"),
+                     "lmroe: the Mach number below which the fix holds its scaling"));
+  k.push_back(boolean(table + ".positivity_fallback", "the HLLE flux where Roe's intermediate states are unphysical"));
+}
 }  // namespace evtol::app::key_builders

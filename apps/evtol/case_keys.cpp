@@ -139,6 +139,7 @@ std::vector<KeySpec> make_keys() {
                       "the held limiters are the smallest of this many iterations up to the hold"));
   k.push_back(choice("cfd.inner_scheme", inner_schemes(), "the dual-time inner scheme"));
   k.push_back(number("cfd.flux_level", "", between(0.5, 1.0), "theta: fluxes at q^n + theta (q^{n+1} - q^n)"));
+  add_flux_keys(k, "cfd");
   k.push_back(integer("cfd.inner_sweep_blocks", whole_from(1), "lu-sgs, newton-krylov: cell ranges that sweep in parallel"));
   k.push_back(integer("cfd.inner_krylov_dimension", whole_from(1), "newton-krylov: Jacobian products per iteration, at most"));
   k.push_back(number("cfd.inner_krylov_tolerance", "", above_open(0.0, 1.0, "a number in (0, 1)"),
@@ -152,6 +153,8 @@ std::vector<KeySpec> make_keys() {
   k.push_back(integer("cfd.output_every", whole_from(0), "flow steps between saved flow fields (0: the last only)",
                       R::may_change));
   k.push_back(integer("cfd.checkpoint_every", whole_from(0), "flow steps between checkpoints (0: none)", R::may_change));
+  k.push_back(number("cfd.inner_max_capped_fraction", "", between(0.0, 1.0),
+                     "a warning when more of the flow steps than this end at the iteration cap", R::may_change));
   // [propcal]
   k.push_back(KeySpec{"propcal.speed_ratios", KeyKind::numbers, "", above_open(0.0, 3.0, "a ratio in (0, 3]"),
                       std::vector<std::string>{}, R::not_flown, "the speeds run, as fractions of the hover speed", false, {}});

@@ -1,5 +1,6 @@
 #include "cfd_case_reader.hpp"
 
+#include "flux_choices.hpp"
 #include "inner_scheme_choice.hpp"
 
 namespace evtol::app {
@@ -31,6 +32,8 @@ CfdRun read_cfd_settings(CaseFile& c, double length_scale_m, double air_density_
   s.inner.freeze_limiter_span = whole(c, "cfd.inner_freeze_limiter_span", s.inner.freeze_limiter_span);
   s.inner.scheme = parse_inner_scheme(c.choice_or("cfd.inner_scheme", evtol::mgfv::to_string(s.inner.scheme)));
   s.flow.flux_level = c.number_or("cfd.flux_level", s.flow.flux_level);
+  read_flux_options(c, "cfd", s.flow);
+  r.inner_max_capped_fraction = c.number_or("cfd.inner_max_capped_fraction", r.inner_max_capped_fraction);
   s.inner.sweep_blocks = whole(c, "cfd.inner_sweep_blocks", s.inner.sweep_blocks);
   s.inner.krylov_dimension = whole(c, "cfd.inner_krylov_dimension", s.inner.krylov_dimension);
   s.inner.krylov_tolerance =

@@ -11,6 +11,8 @@ struct CfdRun {
   fsi::CfdSettings settings;
   int output_every = 0;      // flow steps between the saved flow fields (flow/); 0: the last only
   int checkpoint_every = 0;  // flow steps between checkpoints; 0: none
+  // The console warns when more of the flow steps than this end at the inner iteration cap.
+  double inner_max_capped_fraction = 0.05;
 };
 
 /// The length unit is the grid's (grid.length_scale_m), the density the case's air density.

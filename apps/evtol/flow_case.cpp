@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "case_keys.hpp"
+#include "flux_choices.hpp"
 #include "flow_tree_case.hpp"
 #include "io/gmsh_mesh_reader.hpp"
 #include "inner_scheme_choice.hpp"
@@ -176,6 +177,15 @@ void read_initial(CaseFile& c, FlowCase& f) {
     }
     f.vortex = v;
   }
+  if (c.has("initial.gresho")) {
+    if (f.vortex) {
+      throw c.error_at("initial.gresho", "a case holds one vortex: [initial.vortex] or [initial.gresho], not both");
+    }
+    Gresho g;
+    g.centre = vec(c.vector3("initial.gresho.centre"));
+    g.mach = c.number("initial.gresho.mach");
+    f.gresho = g;
+  }
   if (c.has("initial.pulse")) {
     Pulse pulse;
     pulse.centre = vec(c.vector3("initial.pulse.centre"));
@@ -224,9 +234,7 @@ void read_solver(CaseFile& c, FlowCase& f) {
                  : f.limiter_name == "venkatakrishnan" ? evtol::mgfv::Limiter::venkatakrishnan
                  : f.limiter_name == "barth_jespersen" ? evtol::mgfv::Limiter::barth_jespersen
                                                        : evtol::mgfv::Limiter::none;
-  f.op.gradient = c.choice_or("solver.gradient", "green_gauss") == "least_squares"
-                      ? evtol::mgfv::Gradient::least_squares
-                      : evtol::mgfv::Gradient::green_gauss;
+  read_flux_options(c, "solver", f.op);
   f.op.roe.entropy_fix = c.number_or("solver.entropy_fix", f.op.roe.entropy_fix);
   f.op.venkatakrishnan_k = c.number_or("solver.venkatakrishnan_k", f.op.venkatakrishnan_k);
   f.op.flux_level = c.number_or("solver.flux_level", f.op.flux_level);
@@ -244,6 +252,7 @@ void read_solver(CaseFile& c, FlowCase& f) {
   f.dual.krylov_dimension = integer_or(c, "solver.krylov_dimension", f.dual.krylov_dimension);
   f.dual.krylov_tolerance =
       c.number_or("solver.krylov_tolerance", f.dual.krylov_tolerance);
+  f.max_capped_fraction = c.number_or("solver.max_capped_fraction", f.max_capped_fraction);
 }
 
 void read_exact(CaseFile& c, FlowCase& f) {
@@ -353,8 +362,29 @@ evtol::mgfv::Primitive vortex_state(const FlowCase& c, const Eigen::Vector3d& x,
   return w;
 }
 
+evtol::mgfv::Primitive gresho_state(const FlowCase& c, const Eigen::Vector3d& x) {
+  evtol::mgfv::Primitive w = c.initial;
+  if (!c.gresho) return w;
+  const Gresho& g = *c.gresho;
+  const double dx = x.x() - g.centre.x(), dy = x.y() - g.centre.y();
+  const double r = std::hypot(dx, dy);
+  // phi (the swirl over U) and P, with P' = phi^2 / r (the derivation in flow_case.hpp).
+  const auto big_p = [](double s) {
+    if (s < 0.2) return 12.5 * s * s;
+    if (s < 0.4) return 4.0 - 20.0 * s + 12.5 * s * s + 4.0 * std::log(5.0 * s);
+    return 4.0 * std::log(2.0) - 2.0;
+  };
+  const double phi = r < 0.2 ? 5.0 * r : r < 0.4 ? 2.0 - 5.0 * r : 0.0;
+  const double speed = g.mach * c.op.gas.sound_speed(c.initial);
+  w.p = c.initial.p + c.initial.rho * speed * speed * (big_p(r) - big_p(0.4));
+  // u_theta (-y', x') / r: phi / r is 5 at the centre.
+  const double swirl = r > 0.0 ? speed * phi / r : 0.0;
+  w.u = c.initial.u + swirl * Eigen::Vector3d(-dy, dx, 0.0);
+  return w;
+}
+
 evtol::mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x) {
-  evtol::mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.initial;
+  evtol::mgfv::Primitive w = c.vortex ? vortex_state(c, x, 0.0) : c.gresho ? gresho_state(c, x) : c.initial;
   if (c.pulse) {
     const double g = std::exp(-(x - c.pulse->centre).squaredNorm() / (c.pulse->width * c.pulse->width));
     w.rho *= 1.0 + c.pulse->rho * g;

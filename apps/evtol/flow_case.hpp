@@ -13,6 +13,9 @@
 //              (later regions win; numbered tables because the case reader reads tables only);
 //              [initial.vortex]: centre = [x, y, z], strength (beta), [radius = 1], an isentropic
 //              vortex about the z axis through centre, superposed on the default state;
+//              [initial.gresho]: centre = [x, y, z], mach: Gresho's vortex about the z axis
+//              through centre (Gresho below), superposed on the default state; not with
+//              [initial.vortex];
 //              [initial.pulse]: centre = [x, y, z], width, [rho = 0], [p = 0]: a Gaussian pulse
 //              rho_inf (1 + rho g), p_inf (1 + p g), g = exp(-|x - centre|^2 / width^2), on the
 //              default state (after the vortex, before the regions).
@@ -22,7 +25,10 @@
 //   [time]     dt, end_time (the last step is shortened to end exactly at end_time).
 //   [solver]   [order = 2], [limiter = "van_leer_recast"], [entropy_fix = 0.1], [cfl = 2],
 //              [max_inner = 50], [relative_drop = 1e-3], [absolute_floor = 1e-13],
-//              [venkatakrishnan_k = 5].
+//              [venkatakrishnan_k = 5], [gradient = "green_gauss"], [low_mach = "none"] | "lmroe",
+//              [low_mach_cutoff = 0.01], [positivity_fallback = true] (flux_choices.hpp; the
+//              defaults are libmgfv's), [max_capped_fraction = 0]: the console warns when more
+//              of the steps than this fraction end at max_inner.
 //   [output]   [every = 10] (steps between .vtu files; the first and last step are always written),
 //              [cells_csv = false].
 //   [exact]    [kind = "none"] | "sod" ([position] of the discontinuity, default the middle of
@@ -82,6 +88,28 @@ struct Vortex {
   double radius = 1.0;
 };
 
+/// Gresho's vortex (Gresho and Chan, Int. J. Numer. Meth. Fluids 11, 1990; the low-Mach test of
+/// Miczek et al., A&A 576, 2015) about the z axis through centre, in the xy plane at
+/// r = |x - centre|, on the default state (rho_inf, u_inf, p_inf). The swirl is
+///   u_theta = U phi(r),  phi = 5 r (r < 0.2), 2 - 5 r (0.2 <= r < 0.4), 0 (r >= 0.4),
+/// with U = mach * c_inf the peak speed at r = 0.2 (U = mach in the default state, where
+/// c_inf = 1). The density is uniform, rho_inf. The pressure balances the centrifugal force,
+/// dp/dr = rho_inf u_theta^2 / r = rho_inf U^2 phi^2 / r, so p = p_inf + rho_inf U^2 (P(r) - P(0.4))
+/// with P' = phi^2 / r:
+///   r < 0.2:         P' = 25 r,                      P = 12.5 r^2 (P(0) = 0);
+///   0.2 <= r < 0.4:  P' = (2 - 5 r)^2 / r = 4 / r - 20 + 25 r,
+///                    P = 4 ln r - 20 r + 12.5 r^2 + C; continuity at 0.2, where the inner part
+///                    is 0.5 = 4 ln 0.2 - 4 + 0.5 + C, gives C = 4 - 4 ln 0.2, so
+///                    P = 4 - 20 r + 12.5 r^2 + 4 ln(5 r);
+///   r >= 0.4:        P' = 0, P = P(0.4) = 4 ln 2 - 2 (continuous: 4 - 8 + 2 + 4 ln 2).
+/// Beyond r = 0.4 the state is the default one; at the centre p = p_inf - rho_inf U^2 (4 ln 2 - 2)
+/// = p_inf - 0.7726 rho_inf U^2. The vortex is a steady solution of the Euler equations (of the
+/// incompressible ones too), so a scheme that keeps its kinetic energy keeps it at any Mach number.
+struct Gresho {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double mach = 0.1;
+};
+
 /// A smooth pulse of density and pressure on the default state (see [initial.pulse] above).
 struct Pulse {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -123,6 +151,7 @@ struct FlowCase {
   evtol::mgfv::Primitive initial;
   std::vector<Region> regions;
   std::optional<Vortex> vortex;
+  std::optional<Gresho> gresho;
   std::optional<Pulse> pulse;
   std::vector<Boundary> boundaries;
   Motion motion;
@@ -131,6 +160,7 @@ struct FlowCase {
   evtol::mgfv::OperatorSettings op;
   evtol::mgfv::DualTimeSettings dual;
   std::string limiter_name = "van_leer_recast";
+  double max_capped_fraction = 0.0;  // of the steps at the iteration cap, past which the console warns
   int every = 10;
   bool cells_csv = false;
   Exact exact;
@@ -159,7 +189,11 @@ struct FlowCase {
 /// The mesh the case asks for: generated, jittered, faces built (not renumbered).
 [[nodiscard]] evtol::mgfv::Mesh generate_mesh(const MeshSpec& spec);
 
-/// The initial state at a point: the default, the vortex, the pulse, then the regions in order.
+/// Gresho's vortex of the case (c.gresho) at a point, on the default state.
+[[nodiscard]] evtol::mgfv::Primitive gresho_state(const FlowCase& c, const Eigen::Vector3d& x);
+
+/// The initial state at a point: the default, the vortex (isentropic or Gresho's), the pulse,
+/// then the regions in order.
 [[nodiscard]] evtol::mgfv::Primitive initial_state(const FlowCase& c, const Eigen::Vector3d& x);
 
 /// The vortex carried by the default velocity for a time t, at a point (exact for the Euler

@@ -60,6 +60,9 @@ std::vector<KeySpec> make_flow_keys() {
   k.push_back(vector3("initial.vortex.centre", "", any(), "an isentropic vortex about the z axis through this point"));
   k.push_back(number("initial.vortex.strength", "", non_negative(), "its strength (a positive temperature at its centre)"));
   k.push_back(number("initial.vortex.radius", "", positive(), "its radius"));
+  k.push_back(vector3("initial.gresho.centre", "", any(), "Gresho's vortex about the z axis through this point"));
+  k.push_back(number("initial.gresho.mach", "", above_open(0.0, 0.5, "a number in (0, 0.5]"),
+                     "its peak speed (at r = 0.2) over the default state's speed of sound"));
   k.push_back(vector3("initial.pulse.centre", "", any(), "a Gaussian pulse centred here"));
   k.push_back(number("initial.pulse.width", "", positive(), "its width"));
   const Bounds above_minus_one = above_open(-1.0, inf, "a number above -1");
@@ -86,7 +89,7 @@ std::vector<KeySpec> make_flow_keys() {
   k.push_back(integer("solver.order", whole_between(1, 2), "spatial order"));
   k.push_back(choice("solver.limiter", {"van_leer_recast", "venkatakrishnan", "barth_jespersen", "none"},
                      "the limiter of the second-order reconstruction"));
-  k.push_back(choice("solver.gradient", {"green_gauss", "least_squares"}, "the cells' gradients"));
+  add_flux_keys(k, "solver");
   k.push_back(number("solver.entropy_fix", "", between(0.0, 1.0), "Harten's entropy fix of the acoustic waves"));
   k.push_back(number("solver.venkatakrishnan_k", "", positive(), "Venkatakrishnan's K"));
   k.push_back(number("solver.flux_level", "", between(0.5, 1.0), "theta: the fluxes at q^n + theta (q^{n+1} - q^n)"));
@@ -103,6 +106,8 @@ std::vector<KeySpec> make_flow_keys() {
   k.push_back(integer("solver.krylov_dimension", whole_between(1, 1000), "newton-krylov: the Krylov space's size"));
   k.push_back(number("solver.krylov_tolerance", "", above_open(0.0, 1.0, "a number in (0, 1)"),
                      "newton-krylov: the linear residual's drop that ends them"));
+  k.push_back(number("solver.max_capped_fraction", "", between(0.0, 1.0),
+                     "a warning when more of the steps than this end at max_inner"));
   // [output]
   k.push_back(integer("output.every", whole_between(1, 100000000), "steps between saved flow fields"));
   k.push_back(boolean("output.cells_csv", "cells.csv of the last state"));

@@ -299,6 +299,10 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
              rel(s.start.energy, s.end.energy));
   fmt::print("  momentum  ({:.6g}, {:.6g}, {:.6g}) -> ({:.6g}, {:.6g}, {:.6g})\n", s.start.momentum.x(),
              s.start.momentum.y(), s.start.momentum.z(), s.end.momentum.x(), s.end.momentum.y(), s.end.momentum.z());
+  if (const std::optional<double> ratio = s.kinetic_energy_ratio()) {
+    fmt::print("  kinetic energy relative to the default velocity {:.12g} -> {:.12g} (ratio {:.6f})\n",
+               s.start.kinetic_energy, s.end.kinetic_energy, *ratio);
+  }
   const auto& in = s.inner;
   fmt::print(
       "  inner iterations: mean {:.1f}, max {}; worst final residual {:.2e} (drop {:.2e}); stops: {} {}, "
@@ -306,6 +310,10 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
       in.mean_iterations(), in.max_iterations, in.worst_final_residual, in.worst_residual_drop, in.stops[0],
       stop_name(evtol::mgfv::InnerStop::relative_drop), in.stops[1], stop_name(evtol::mgfv::InnerStop::absolute_floor), in.stops[2],
       stop_name(evtol::mgfv::InnerStop::iteration_cap));
+  if (in.hlle_faces > 0) {
+    fmt::print("  HLLE fluxes (positivity fallback): {} face-steps, at most {} face{} in a step\n", in.hlle_faces,
+               in.max_hlle_faces, in.max_hlle_faces == 1 ? "" : "s");
+  }
   if (s.error) {
     fmt::print("  error against the exact {} solution at t = {:.6g}:", s.error->kind, s.error->time);
     for (const auto& [name, v] : s.error->values) fmt::print(" {} {:.4e}", name, v);
@@ -331,6 +339,15 @@ void print_summary(const flow::FlowSummary& s, const std::filesystem::path& dir)
              s.domains.empty() ? "vtu" : "vtm", s.flow_files == 1 ? "" : "s", s.cells_csv ? ", cells.csv" : "");
 }
 
+// A run whose steps did not converge says so (its status and outputs stay as they are).
+void warn_if_capped(const FlowCase& f, const flow::InnerStatistics& in) {
+  if (!(in.capped_fraction() > f.max_capped_fraction)) return;
+  spdlog::warn("{}: {} of {} steps ({:.1f} %) ended at the iteration cap (solver.max_inner = {}) before their residual "
+               "dropped as asked: more than solver.max_capped_fraction = {:g}; the run did not converge",
+               f.name, in.capped(), in.steps, 100.0 * in.capped_fraction(), f.dual.max_iterations,
+               f.max_capped_fraction);
+}
+
 }  // namespace
 
 namespace {
@@ -349,7 +366,7 @@ flow::FlowSummary summary_at_start(const FlowCase& f, flow::FlowGrid& g, int ste
   s.steps_planned = steps;
   s.dt = f.dt;
   s.end_time = f.end_time;
-  s.start = flow::totals(cells0.volume, q);
+  s.start = flow::totals(cells0.volume, q, f.initial.u);
   return s;
 }
 
@@ -407,7 +424,7 @@ class March {
     q = trial_;
     t_old_ = t_new;
     done_ = n;
-    s_.inner.add(r);
+    s_.inner.add(r, g_.op().hlle_faces());
     g_.step_accepted();
     if (free_stream_) s_.max_freestream_deviation = std::max(*s_.max_freestream_deviation, deviation(q));
     for (std::size_t k = 0; k < s_.walls.size(); ++k) {
@@ -455,7 +472,7 @@ void write_end(const FlowCase& f, flow::FlowGrid& g, const March& march, const e
   s.steps = done;
   s.final_time = t;
   const CellsAt cells = g.cells_at(t);
-  s.end = flow::totals(cells.volume, q);
+  s.end = flow::totals(cells.volume, q, f.initial.u);
   s.mesh.volume_end = 0.0;
   for (double v : cells.volume) s.mesh.volume_end += v;
   s.error = error_norms(f, cells, q, t);
@@ -512,6 +529,7 @@ int run_flow(const CommandOptions& options) {
   flow::write_summary(s, out.file("summary.json"));
   out.commit();
   print_summary(s, out.final_path());
+  warn_if_capped(f, s.inner);
   if (s.status != "completed") {
     fmt::print(stderr,
                "error: {}\n  the run stopped; the last good state (step {}, t = {:.6g}) is in {} and its "

@@ -45,19 +45,23 @@ void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& 
   write_text(path, std::string_view(b.data(), b.size()));
 }
 
-Totals totals(const std::vector<double>& volumes, const evtol::mgfv::States& q) {
+Totals totals(const std::vector<double>& volumes, const evtol::mgfv::States& q, const Eigen::Vector3d& u_inf) {
   Totals t;
   for (Eigen::Index c = 0; c < q.cols(); ++c) {
     const double v = volumes[static_cast<std::size_t>(c)];
     t.mass += v * q(0, c);
     t.momentum += v * q.block<3, 1>(1, c);
     t.energy += v * q(4, c);
+    // rho |u - u_inf|^2 / 2 = |m - rho u_inf|^2 / (2 rho)
+    t.kinetic_energy += v * 0.5 * (q.block<3, 1>(1, c) - q(0, c) * u_inf).squaredNorm() / q(0, c);
   }
   return t;
 }
 
-void InnerStatistics::add(const evtol::mgfv::InnerReport& r) {
+void InnerStatistics::add(const evtol::mgfv::InnerReport& r, int hlle_faces_of_step) {
   ++steps;
+  hlle_faces += hlle_faces_of_step;
+  max_hlle_faces = std::max(max_hlle_faces, hlle_faces_of_step);
   iterations += r.iterations;
   max_iterations = std::max(max_iterations, r.iterations);
   worst_final_residual = std::max(worst_final_residual, r.final_residual);
@@ -76,6 +80,7 @@ ordered_json totals_json(const Totals& t) {
   j["mass"] = t.mass;
   j["momentum"] = xyz(t.momentum);
   j["energy"] = t.energy;
+  j["kinetic_energy"] = t.kinetic_energy;
   return j;
 }
 
@@ -208,6 +213,14 @@ void write_summary(const FlowSummary& s, const std::filesystem::path& path) {
   j["max_freestream_deviation"] = or_null(s.max_freestream_deviation);
   j["mass_relative_change"] = relative_change(s.start.mass, s.end.mass);
   j["energy_relative_change"] = relative_change(s.start.energy, s.end.energy);
+  // The kinetic energy relative to the default velocity, end over start (null when the start
+  // has none): 1 for a scheme that keeps a steady vortex.
+  j["kinetic_energy_ratio"] = or_null(s.kinetic_energy_ratio());
+  // A run that did not converge says so: a step that ended at the cap left its residual above
+  // what was asked.
+  j["inner_converged"] = s.inner.capped() == 0;
+  j["inner_capped_fraction"] = s.inner.capped_fraction();
+  j["hlle_faces"] = {{"total", s.inner.hlle_faces}, {"max_per_step", s.inner.max_hlle_faces}};
   j["inner_iterations"] = inner_json(s.inner);
   j["error"] = error_json(s.error);
   j["walls"] = walls_json(s.walls);

@@ -30,13 +30,16 @@ using io::VtkSeries;
 void write_cells_csv(const std::filesystem::path& path, const Eigen::Matrix3Xd& centres, const evtol::mgfv::States& q,
                      const evtol::mgfv::IdealGas& gas);
 
-/// Volume integrals of the conserved variables.
+/// Volume integrals of the conserved variables, and the kinetic energy of the flow relative to
+/// a velocity u_inf: sum over the cells of V rho |u - u_inf|^2 / 2.
 struct Totals {
   double mass = 0.0;
   Eigen::Vector3d momentum = Eigen::Vector3d::Zero();
   double energy = 0.0;
+  double kinetic_energy = 0.0;
 };
-[[nodiscard]] Totals totals(const std::vector<double>& volumes, const evtol::mgfv::States& q);
+[[nodiscard]] Totals totals(const std::vector<double>& volumes, const evtol::mgfv::States& q,
+                            const Eigen::Vector3d& u_inf);
 
 /// The inner (pseudo-time) iterations over the run.
 struct InnerStatistics {
@@ -46,8 +49,13 @@ struct InnerStatistics {
   double worst_final_residual = 0.0;  // largest final RMS residual of a step
   double worst_residual_drop = 0.0;   // largest final / first residual of a step
   std::array<int, 3> stops{};         // by evtol::mgfv::InnerStop
-  void add(const evtol::mgfv::InnerReport& r);
+  long long hlle_faces = 0;  // faces whose flux came from HLLE, summed over the steps (each step's last residual)
+  int max_hlle_faces = 0;    // ... in one step, at most
+  void add(const evtol::mgfv::InnerReport& r, int hlle_faces_of_step);
   [[nodiscard]] double mean_iterations() const { return steps > 0 ? static_cast<double>(iterations) / steps : 0.0; }
+  [[nodiscard]] int capped() const { return stops[static_cast<std::size_t>(evtol::mgfv::InnerStop::iteration_cap)]; }
+  /// The steps that ended at the iteration cap over all steps (0 without a step).
+  [[nodiscard]] double capped_fraction() const { return steps > 0 ? static_cast<double>(capped()) / steps : 0.0; }
 };
 
 /// Error norms against an exact solution at a time.
@@ -120,6 +128,13 @@ struct FlowSummary {
   int last_saved_step = -1;
   bool cells_csv = false;
   double wall_time_s = 0.0;
+
+  /// The kinetic energy relative to the default velocity at the end over that at the start;
+  /// none when the start has none.
+  [[nodiscard]] std::optional<double> kinetic_energy_ratio() const {
+    if (!(start.kinetic_energy > 0.0)) return std::nullopt;
+    return end.kinetic_energy / start.kinetic_energy;
+  }
 };
 
 void write_summary(const FlowSummary& s, const std::filesystem::path& path);

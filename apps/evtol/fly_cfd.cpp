@@ -53,16 +53,17 @@ std::vector<flight::FlightSample> samples(const std::vector<fsi::CoupledRow>& ro
 void write_flow_steps(const fsi::CoupledFlight& f, const std::vector<double>& wall, const std::filesystem::path& path) {
   fmt::memory_buffer b;
   fmt::format_to(std::back_inserter(b),
-                 "step,t_end_s,released,inner_iterations,residual_evaluations,first_residual,final_residual,inner_stop,sub_iterations,"
+                 "step,t_end_s,released,inner_iterations,residual_evaluations,first_residual,final_residual,inner_stop,hlle_faces,sub_iterations,"
                  "load_change,wall_force_x_N,wall_force_y_N,wall_force_z_N,wall_torque_x_Nm,wall_torque_y_Nm,"
                  "wall_torque_z_Nm,ground_footprint_m,max_ground_wind_mps,wall_time_s\n");
   const auto& recs = f.records();
   for (std::size_t n = 0; n < recs.size(); ++n) {
     const fsi::FlowStepRecord& r = recs[n];
     const double t = (static_cast<double>(n + 1) - static_cast<double>(f.spinup_steps())) * f.flow_dt_s();
-    fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{},{:.6e},{:.6e},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
+    fmt::format_to(std::back_inserter(b), "{},{:.6f},{},{},{},{:.6e},{:.6e},{},{},{},{:.4e},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.4f}\n",
                    n + 1, t, static_cast<long>(n) >= f.spinup_steps() ? 1 : 0, r.inner_iterations,
-                   r.residual_evaluations, r.first_residual, r.final_residual, evtol::mgfv::to_string(static_cast<evtol::mgfv::InnerStop>(r.inner_stop)), r.sub_iterations,
+                   r.residual_evaluations, r.first_residual, r.final_residual, evtol::mgfv::to_string(static_cast<evtol::mgfv::InnerStop>(r.inner_stop)),
+                   r.hlle_faces, r.sub_iterations,
                    r.load_change, r.loads.force_world_N.x(), r.loads.force_world_N.y(), r.loads.force_world_N.z(),
                    r.loads.torque_body_Nm.x(), r.loads.torque_body_Nm.y(), r.loads.torque_body_Nm.z(), r.footprint_m,
                    r.max_ground_wind_mps, n < wall.size() ? wall[n] : 0.0);
@@ -112,6 +113,27 @@ std::optional<double> wall_per_simulated_s(const fsi::CoupledFlight& f, const Ru
   const double flown = flown_s(f, run);
   if (!(flown > 0.0)) return std::nullopt;
   return run.wall_time_s / flown;
+}
+
+// The flow steps that ended at the inner iteration cap over all flow steps (0 without a step).
+double capped_fraction(const std::vector<fsi::FlowStepRecord>& records) {
+  if (records.empty()) return 0.0;
+  const auto capped = std::count_if(records.begin(), records.end(), [](const fsi::FlowStepRecord& r) {
+    return r.inner_stop == static_cast<int>(evtol::mgfv::InnerStop::iteration_cap);
+  });
+  return static_cast<double>(capped) / static_cast<double>(records.size());
+}
+
+// The faces whose flux came from HLLE (the positivity fallback): over all flow steps and in one
+// step at most.
+ordered_json hlle_json(const std::vector<fsi::FlowStepRecord>& records) {
+  long long total = 0;
+  int most = 0;
+  for (const fsi::FlowStepRecord& r : records) {
+    total += r.hlle_faces;
+    most = std::max(most, r.hlle_faces);
+  }
+  return {{"total", total}, {"max_per_step", most}};
 }
 
 // The inner loop over the flow steps: how many iterations and residual evaluations it took and
@@ -170,6 +192,10 @@ void write_cfd_summary(const std::string& name, const std::string& aero, const f
   // records without solving the flow, so they do not count.
   j["simulated_s_this_run"] = flown_s(f, run);
   j["wall_time_s_per_simulated_s"] = or_null(wall_per_simulated_s(f, run));
+  // A run that did not converge says so: a step at the cap left its residual above what was asked.
+  j["inner_converged"] = capped_fraction(f.records()) == 0.0;
+  j["inner_capped_fraction"] = capped_fraction(f.records());
+  j["hlle_faces"] = hlle_json(f.records());
   j["inner"] = inner_json(f);
   j["ground_footprint_speed_mps"] = f.settings().footprint_speed_mps;
   j["ground_footprint_max_m"] = max_footprint(f.records());
@@ -503,6 +529,13 @@ int run_fly_cfd(const FlyOptions& options) {
              max_footprint(f.records()));
   fmt::print("wrote {} (history.csv, flow_steps.csv, summary.json{}, flow/{})\n", out.final_path().string(),
              display.drawing() ? ", figures/" : "", options.grid_dir ? "" : ", grid/");
+  if (const double capped = capped_fraction(f.records()); capped > k.m.cfd.inner_max_capped_fraction) {
+    spdlog::warn("{}: {:.1f} % of the {} flow steps ended at the iteration cap (cfd.inner_max_iterations = {}) before "
+                 "their residual dropped as asked: more than cfd.inner_max_capped_fraction = {:g}; the flow did not "
+                 "converge",
+                 k.name, 100.0 * capped, f.records().size(), f.settings().inner.max_iterations,
+                 k.m.cfd.inner_max_capped_fraction);
+  }
   if (run.status != "completed") {
     fmt::print(stderr, "error: the flow {}: {}\n", run.status, run.message);
     return failure;

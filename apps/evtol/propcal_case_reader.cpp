@@ -22,4 +22,16 @@ PropcalRun read_propcal_settings(CaseFile& c) {
   return r;
 }
 
+fsi::PropellerTestSettings propeller_test_settings(const fsi::CfdSettings& cfd, const PropcalRun& propcal) {
+  fsi::PropellerTestSettings ts;
+  ts.units = cfd.units;
+  ts.flow = cfd.flow;
+  ts.inner = cfd.inner;
+  ts.rotor_turn_deg = propcal.rotor_turn_deg;
+  ts.spinup_revolutions = propcal.spinup_revolutions;
+  ts.revolutions = propcal.revolutions;
+  ts.average_revolutions = propcal.average_revolutions;
+  return ts;
+}
+
 }  // namespace evtol::app

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "case_file.hpp"
+#include "fsi/cfd_settings.hpp"
+#include "fsi/propeller_test.hpp"
 #include "grid/propeller_grid.hpp"
 
 namespace evtol::app {
@@ -20,5 +22,9 @@ struct PropcalRun {
 };
 
 [[nodiscard]] PropcalRun read_propcal_settings(CaseFile& c);
+
+/// The propeller test's settings: the flow operator, the inner loop and the units of the [cfd]
+/// table (the flight's), the turn and the revolutions of [propcal].
+[[nodiscard]] fsi::PropellerTestSettings propeller_test_settings(const fsi::CfdSettings& cfd, const PropcalRun& propcal);
 
 }  // namespace evtol::app

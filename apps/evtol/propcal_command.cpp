@@ -24,6 +24,7 @@
 #include "figure.hpp"
 #include "flight_case_reader.hpp"
 #include "flow_output.hpp"
+#include "flux_choices.hpp"
 #include "fsi/coupled_flight.hpp"
 #include "fsi/propeller_test.hpp"
 #include "grid/blade_geometry.hpp"
@@ -33,6 +34,7 @@
 #include "mgfv/euler_operator.hpp"
 #include "mgfv/flow_error.hpp"
 #include "output_dir.hpp"
+#include "propcal_case_reader.hpp"
 
 namespace evtol::app {
 namespace {
@@ -114,19 +116,6 @@ void write_figure(const std::filesystem::path& path, const std::vector<RunSummar
 }
 
 
-fsi::PropellerTestSettings test_settings(const MeshCase& m) {
-  const fsi::CfdSettings& cs = m.cfd.settings;
-  fsi::PropellerTestSettings ts;
-  ts.units = cs.units;
-  ts.flow = cs.flow;
-  ts.inner = cs.inner;
-  ts.rotor_turn_deg = m.propcal.rotor_turn_deg;
-  ts.spinup_revolutions = m.propcal.spinup_revolutions;
-  ts.revolutions = m.propcal.revolutions;
-  ts.average_revolutions = m.propcal.average_revolutions;
-  return ts;
-}
-
 // One speed of the test: the run with its progress, the thrust's induced speed and figure of
 // merit. A flow that turns unphysical stops the command, naming where.
 RunSummary run_at(fsi::PropellerTest& test, double ratio, double hover, int steps, std::size_t k, std::size_t runs,
@@ -192,6 +181,12 @@ ordered_json propcal_json(const CaseFile& c, const std::string& preset, const Me
   j["revolutions"] = ts.revolutions;
   j["spinup_revolutions"] = ts.spinup_revolutions;
   j["average_revolutions"] = ts.average_revolutions;
+  // The flow operator's options, from the [cfd] table as the flight's.
+  j["flow"] = {{"flux_level", ts.flow.flux_level},
+               {"gradient", name_of(gradient_names, ts.flow.gradient)},
+               {"low_mach", name_of(low_mach_names, ts.flow.roe.low_mach)},
+               {"low_mach_cutoff", ts.flow.roe.low_mach_cutoff},
+               {"positivity_fallback", ts.flow.roe.positivity_fallback}};
   ordered_json runs_json = ordered_json::array();
   for (const RunSummary& run : runs) runs_json.push_back(run_json(run, layout.geometry.rotor.radius_m, cs.units.speed_mps));
   j["runs"] = std::move(runs_json);
@@ -256,7 +251,7 @@ int run_propcal(const PropcalOptions& options) {
   grid::GridBuildOptions build_options;
   build_options.progress = [](const std::string& line) { spdlog::debug("{}", line); };
   g.build = grid::build_propeller_grid(layout, grid::preset_sizes(*preset), pc.far_field, m.grid.min_gap_m, g.dir, build_options);
-  const fsi::PropellerTestSettings ts = test_settings(m);
+  const fsi::PropellerTestSettings ts = propeller_test_settings(m.cfd.settings, m.propcal);
   fsi::PropellerTest test = [&] {
     try {
       return fsi::PropellerTest(fsi::propeller_tree(g.dir, cs.units.length_m, g.build.prop.centre, g.build.prop.axis),

@@ -27,7 +27,7 @@ struct SectionId {
 };
 constexpr SectionId kCaseKeys{"CASE", 1};  // the case's keys: count, then (name, value) texts
 constexpr SectionId kDerived{"DERI", 1};   // the derived inputs, likewise
-constexpr SectionId kRecords{"RECS", 1};   // count, bytes per record, then put_record's fields
+constexpr SectionId kRecords{"RECS", 2};   // count, bytes per record, then put_record's fields (2: hlle_faces)
 constexpr SectionId kFlow{"FLOW", 1};      // variables per cell, cells, the doubles (cell by cell)
 constexpr SectionId kSections[] = {kCaseKeys, kDerived, kRecords, kFlow};
 
@@ -105,6 +105,7 @@ void put_record(Writer& w, const FlowStepRecord& r) {
   w.put(static_cast<std::int32_t>(r.inner_stop));
   w.put(static_cast<std::int32_t>(r.sub_iterations));
   w.put(r.load_change);
+  w.put(static_cast<std::int32_t>(r.hlle_faces));
 }
 
 FlowStepRecord get_record(Reader& rd) {
@@ -122,6 +123,7 @@ FlowStepRecord get_record(Reader& rd) {
   r.inner_stop = rd.get<std::int32_t>();
   r.sub_iterations = rd.get<std::int32_t>();
   r.load_change = rd.get<double>();
+  r.hlle_faces = rd.get<std::int32_t>();
   return r;
 }
 

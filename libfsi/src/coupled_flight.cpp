@@ -332,6 +332,7 @@ FlowStepRecord CoupledFlight::flow_step(const Block& b, int sub) {
   r.first_residual = inner.first_residual;
   r.final_residual = inner.final_residual;
   r.inner_stop = static_cast<int>(inner.stop);
+  r.hlle_faces = op.hlle_faces();
   times_.loads = seconds_since(start);
   return r;
 }

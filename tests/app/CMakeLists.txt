@@ -1,7 +1,7 @@
 # The command line: exit codes, error messages that name the file, line and key, and outputs
 # that exist only when complete.
 evtol_catch_test(app_tests SOURCES case_file_test.cpp json_file_test.cpp output_dir_test.cpp restart_inputs_test.cpp
-                 flow_case_keys_test.cpp LIBS evtol_app_core LABELS unit)
+                 flow_case_keys_test.cpp low_mach_keys_test.cpp LIBS evtol_app_core LABELS unit)
 target_compile_definitions(app_tests PRIVATE EVTOL_FLIGHT_CASE="${PROJECT_SOURCE_DIR}/examples/takeoff_yaw/alt12.toml"
                            EVTOL_FLOW_EXAMPLES="${PROJECT_SOURCE_DIR}/examples/flow"
                            EVTOL_FLOW_TEST_CASES="${PROJECT_SOURCE_DIR}/tests/flow_app/cases")
@@ -78,7 +78,13 @@ add_test(NAME "cli: fly --aero disk restart has the same history"
 # floor, and no step of this short run reaches the cap (so its drop at the cap is null).
 add_test(NAME "cli: fly --aero disk counts the steps the floor ended"
          COMMAND evtol_json_check ${_work}/fly-disk/summary.json inner/steps_at_absolute_floor>=1
-                 inner/worst_residual_drop_at_iteration_cap==null inner/worst_final_residual>=0)
+                 inner/worst_residual_drop_at_iteration_cap==null inner/worst_final_residual>=0
+                 inner_converged==true inner_capped_fraction==0 hlle_faces/total>=0 hlle_faces/max_per_step>=0)
+add_test(NAME "cli: fly --aero disk writes the HLLE faces per flow step"
+         COMMAND ${CMAKE_COMMAND} -DFILE=${_work}/fly-disk/flow_steps.csv "-DPATTERN=,inner_stop,hlle_faces,sub_iterations,"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/file_contains.cmake)
+set_tests_properties("cli: fly --aero disk writes the HLLE faces per flow step" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED fly_disk)
 set_tests_properties("cli: fly --aero disk counts the steps the floor ended" PROPERTIES LABELS unit
                      FIXTURES_REQUIRED fly_disk)
 set_tests_properties("cli: fly --aero disk flies on the tiny grid" PROPERTIES FIXTURES_SETUP fly_disk)
@@ -121,6 +127,28 @@ evtol_cli_test("fly --aero disk refuses a checkpoint of another run" CODE 2 OUT 
                ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=29 --restart ${_work}/fly-disk-checkpoints
                     --out ${_work}/fly-disk-other)
 set_tests_properties("cli: fly --aero disk refuses a checkpoint of another run" PROPERTIES FIXTURES_REQUIRED fly_disk)
+# The flow operator's flux keys join the fingerprint.
+evtol_cli_test("fly --aero disk refuses a restart with another low-Mach fix" CODE 2 OUT ${_work}/fly-disk-other-lm
+               REGEX "cfd\\.low_mach \\(checkpoint \"none\", this run \"lmroe\"\\)"
+               ARGS fly --aero disk ${_cfd_short} --set cfd.low_mach=lmroe --restart ${_work}/fly-disk-checkpoints
+                    --out ${_work}/fly-disk-other-lm)
+set_tests_properties("cli: fly --aero disk refuses a restart with another low-Mach fix" PROPERTIES
+                     FIXTURES_REQUIRED fly_disk)
+# A flight whose flow steps end at the cap (two inner iterations) says so: the warning on the
+# console, inner_converged false in summary.json.
+evtol_cli_test("fly --aero disk warns when its flow steps end at the cap" CODE 0 OUT ${_work}/fly-disk-capped
+               FILES summary.json flow_steps.csv
+               REGEX "warning.*% of the [0-9]+ flow steps ended at the iteration cap \\(cfd\\.inner_max_iterations = 2\\).*more than cfd\\.inner_max_capped_fraction = 0\\.05"
+               ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.004 --set cfd.inner_max_iterations=2
+                    --set cfd.inner_absolute_floor=0 --set cfd.checkpoint_every=0 --no-figures --grid ${_work}/fly-disk/grid
+                    --out ${_work}/fly-disk-capped)
+set_tests_properties("cli: fly --aero disk warns when its flow steps end at the cap" PROPERTIES FIXTURES_SETUP fly_disk_capped
+                     FIXTURES_REQUIRED fly_disk)
+add_test(NAME "cli: fly --aero disk at the cap says it did not converge"
+         COMMAND evtol_json_check ${_work}/fly-disk-capped/summary.json status==completed inner_converged==false
+                 inner_capped_fraction>=0.5)
+set_tests_properties("cli: fly --aero disk at the cap says it did not converge" PROPERTIES LABELS unit
+                     FIXTURES_REQUIRED fly_disk_capped)
 # Keys the fingerprint of the builds before did not hold: each is refused by name, two at once.
 evtol_cli_test("fly --aero disk refuses a changed footprint speed and speed limit" CODE 2 OUT ${_work}/fly-disk-other2
                REGEX "cfd\\.footprint_speed_mps \\(checkpoint 10, this run 12\\); propellers\\.max_speed_ratio \\(checkpoint 1\\.6, this run 1\\.7\\)"

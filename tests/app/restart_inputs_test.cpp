@@ -151,7 +151,8 @@ TEST_CASE("a restart with any key of the default case changed is refused naming 
       ++accepted;
     }
   }
-  // The end time, the two output intervals and the eight [propcal] keys; all others refused.
-  CHECK(accepted == 11);
+  // The end time, the two output intervals, the capped steps' warning threshold and the eight
+  // [propcal] keys; all others refused.
+  CHECK(accepted == 12);
   CHECK(refused > 0);
 }

@@ -200,3 +200,93 @@ evtol_cli_test("a diverged tree run names the domain and its cell" CODE 1
                 ARGS flow ${_examples}/sod_across_interface.toml --set time.dt=0.1 --out ${_tree_diverged})
 set_tests_properties("flow cli: a diverged tree run names the domain and its cell" PROPERTIES
                      FIXTURES_REQUIRED flow_tree_diverged_clean)
+
+# The flux keys, the Gresho vortex and the capped-steps threshold: a bad value is refused naming
+# the key.
+foreach(bad "solver.low_mach=roe_turkel|solver\\.low_mach': expected one of"
+            "solver.low_mach_cutoff=0|solver\\.low_mach_cutoff': expected a number in \\(0, 1., got 0"
+            "solver.positivity_fallback=1|solver\\.positivity_fallback': expected"
+            "solver.max_capped_fraction=1.5|solver\\.max_capped_fraction': expected a number in .0, 1., got 1\\.5"
+            "solver.gradient=lsq|solver\\.gradient': expected one of")
+  string(REPLACE "|" ";" bad "${bad}")
+  list(GET bad 0 assignment)
+  list(GET bad 1 regex)
+  string(REGEX REPLACE "=.*" "" key "${assignment}")
+  evtol_cli_test("refuses a bad ${key}" CODE 2 OUT ${_work}/bad-${key} REGEX "key '${regex}"
+                  ARGS flow ${_examples}/sod.toml --set ${assignment} --out ${_work}/bad-${key})
+endforeach()
+evtol_cli_test("refuses a Gresho vortex above Mach 0.5" CODE 2 OUT ${_work}/bad-gresho-mach
+                REGEX "key 'initial\\.gresho\\.mach': expected a number in \\(0, 0\\.5., got 0\\.6"
+                ARGS flow ${_examples}/gresho.toml --set initial.gresho.mach=0.6 --out ${_work}/bad-gresho-mach)
+evtol_cli_test("refuses a Gresho vortex beside an isentropic one" CODE 2 OUT ${_work}/bad-gresho-vortex
+                REGEX "key 'initial\\.gresho': a case holds one vortex: \\[initial\\.vortex\\] or \\[initial\\.gresho\\], not both"
+                ARGS flow ${_examples}/gresho.toml --set "initial.vortex.centre=[0,0,0]" --set initial.vortex.strength=1
+                     --out ${_work}/bad-gresho-vortex)
+
+# A run that does not converge says so: every step at the cap of two iterations, the warning on
+# the console, inner_converged false in summary.json (status and outputs as ever); the default
+# Sod run converges every step. The rarefactions of Toro's "123" take HLLE's flux at the near
+# vacuum and run; without the fallback Roe's flux leaves a negative pressure in the first step.
+evtol_cli_test("a run whose steps end at the cap warns" CODE 0 OUT ${_work}/capped FILES summary.json
+                REGEX "warning.*10 of 10 steps \\(100\\.0 %\\) ended at the iteration cap \\(solver\\.max_inner = 2\\).*more than solver\\.max_capped_fraction = 0"
+                ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --set solver.max_inner=2
+                     --set output.cells_csv=false --out ${_work}/capped)
+set_tests_properties("flow cli: a run whose steps end at the cap warns" PROPERTIES FIXTURES_SETUP flow_capped)
+flow_summary_test("a capped run says it did not converge" ${_work}/capped flow_capped
+                  "status==completed|inner_converged==false|inner_capped_fraction==1|inner_iterations/stops/iteration_cap==10")
+evtol_cli_test("a capped run within its threshold does not warn" CODE 0 OUT ${_work}/capped-allowed FILES summary.json
+                ARGS flow ${_examples}/sod.toml --set time.end_time=0.02 --set solver.max_inner=2
+                     --set solver.max_capped_fraction=1 --set output.cells_csv=false --out ${_work}/capped-allowed)
+set_tests_properties("flow cli: a capped run within its threshold does not warn" PROPERTIES
+                     FAIL_REGULAR_EXPRESSION "warning")
+set_tests_properties("flow cli: sod writes the series, summary and cells.csv" PROPERTIES FIXTURES_SETUP flow_sod)
+flow_summary_test("sod converges every step, Roe's flux everywhere" ${_work}/sod flow_sod
+                  "inner_converged==true|inner_capped_fraction==0|hlle_faces/total==0|kinetic_energy_ratio==null")
+evtol_cli_test("the 123 rarefactions take HLLE's flux at the near vacuum" CODE 0 OUT ${_work}/expansion-123
+                FILES summary.json REGEX "HLLE fluxes \\(positivity fallback\\): [1-9][0-9]* face-steps"
+                ARGS flow ${_cases}/expansion_123.toml --out ${_work}/expansion-123)
+set_tests_properties("flow cli: the 123 rarefactions take HLLE's flux at the near vacuum" PROPERTIES
+                     FIXTURES_SETUP flow_123)
+flow_summary_test("the 123 rarefactions: HLLE faces counted" ${_work}/expansion-123 flow_123
+                  "status==completed|hlle_faces/total>=1|hlle_faces/max_per_step>=1|inner_converged==true")
+evtol_cli_test("the 123 rarefactions without the fallback turn unphysical" CODE 1
+                REGEX "step 1 of 25 .*unphysical flow state"
+                ARGS flow ${_cases}/expansion_123.toml --set solver.positivity_fallback=false
+                     --out ${_work}/expansion-123-roe)
+
+# Gresho's vortex at M = 0.1, 0.01, 0.001 with Rieper's fix (label validation): every step
+# converged, the kinetic energy after one turn the same within 2 % (docs/validation.md). On
+# 20 x 20 cells with the Newton-Krylov inner loop to a drop of 1e-5, for each run to stay under
+# a minute (the example's 40 x 40 cells take 260 s at M = 0.001); LU-SGS does not converge at
+# M <= 0.01 within 200 iterations (dt = 0.02 / M: acoustic Courant numbers of 80 and 800).
+set(_gresho_runs)
+foreach(mach 0.1 0.01 0.001)
+  if(mach STREQUAL "0.1")
+    set(_dt 0.2)
+    set(_end 12.566370614359172)
+  elseif(mach STREQUAL "0.01")
+    set(_dt 2)
+    set(_end 125.66370614359172)
+  else()
+    set(_dt 20)
+    set(_end 1256.6370614359173)
+  endif()
+  set(_dir ${_work}/gresho-lmroe-${mach})
+  evtol_cli_test("Gresho's vortex at M = ${mach} with lmroe" CODE 0 OUT ${_dir} FILES summary.json
+                  REGEX "kinetic energy relative to the default velocity"
+                  ARGS flow ${_examples}/gresho.toml --set initial.gresho.mach=${mach} --set time.dt=${_dt}
+                       --set time.end_time=${_end} --set "mesh.cells=[20,20,1]" --set solver.inner_scheme=newton-krylov
+                       --set solver.krylov_dimension=30 --set solver.relative_drop=1e-5 --out ${_dir})
+  set_tests_properties("flow cli: Gresho's vortex at M = ${mach} with lmroe" PROPERTIES LABELS validation
+                       FIXTURES_SETUP flow_gresho_${mach})
+  add_test(NAME "flow cli: Gresho's vortex at M = ${mach}: every step converged"
+           COMMAND evtol_json_check ${_dir}/summary.json status==completed inner_converged==true
+                   kinetic_energy_ratio>=0.8)
+  set_tests_properties("flow cli: Gresho's vortex at M = ${mach}: every step converged" PROPERTIES LABELS validation
+                       FIXTURES_REQUIRED flow_gresho_${mach})
+  list(APPEND _gresho_runs ${_dir}/summary.json)
+endforeach()
+add_test(NAME "flow cli: Gresho's vortex with lmroe keeps the same kinetic energy at M = 0.1, 0.01, 0.001"
+         COMMAND evtol_json_check --agree kinetic_energy_ratio 0.02 ${_gresho_runs})
+set_tests_properties("flow cli: Gresho's vortex with lmroe keeps the same kinetic energy at M = 0.1, 0.01, 0.001"
+                     PROPERTIES LABELS validation FIXTURES_REQUIRED "flow_gresho_0.1;flow_gresho_0.01;flow_gresho_0.001")

@@ -41,6 +41,7 @@ fsi::Checkpoint sample() {
     r.final_residual = 1e-5 / (n + 1);
     r.inner_stop = n;
     r.load_change = 0.25;
+    r.hlle_faces = 3 * n;
     c.records.push_back(r);
   }
   c.q.resize(5, 7);
@@ -86,6 +87,7 @@ TEST_CASE("a checkpoint reads back what was written, bit for bit", "[cfd][checkp
     CHECK(r.records[n].final_residual == c.records[n].final_residual);
     CHECK(r.records[n].inner_stop == c.records[n].inner_stop);
     CHECK(r.records[n].load_change == c.records[n].load_change);
+    CHECK(r.records[n].hlle_faces == c.records[n].hlle_faces);
   }
   REQUIRE(r.q.cols() == c.q.cols());
   CHECK(std::memcmp(r.q.data(), c.q.data(), sizeof(double) * static_cast<std::size_t>(c.q.size())) == 0);
@@ -141,6 +143,22 @@ TEST_CASE("a checkpoint of another format or section version is refused with its
   reseal(b);
   write_bytes(file, b);
   CHECK_THROWS_WITH(fsi::read_checkpoint(file), Catch::Contains("section 'CASE' of version 9"));
+  // The records of the builds before hlle_faces (RECS version 1) are refused with their version:
+  // their case keys lack the flux keys (cfd.low_mach, ...) that a restart compares anyway.
+  fsi::write_checkpoint(file, sample());
+  b = bytes_of(file);
+  std::size_t at = 16;  // the sections after the magic, the format and the count
+  while (std::string(b.data() + at, 4) != "RECS") {
+    std::uint64_t size = 0;
+    std::memcpy(&size, b.data() + at + 8, sizeof size);
+    at += 16 + size;
+    REQUIRE(at + 16 < b.size());
+  }
+  v = 1;
+  std::memcpy(b.data() + at + 4, &v, sizeof v);
+  reseal(b);
+  write_bytes(file, b);
+  CHECK_THROWS_WITH(fsi::read_checkpoint(file), Catch::Contains("section 'RECS' of version 1 (this build reads 2)"));
   // An unknown section's tag.
   fsi::write_checkpoint(file, sample());
   b = bytes_of(file);

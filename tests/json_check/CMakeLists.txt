@@ -24,6 +24,16 @@ set_tests_properties("json check: a null is not a number" PROPERTIES
                      PASS_REGULAR_EXPRESSION "rate = null, expected a number")
 add_test(NAME "json check: the exit code says a check failed" COMMAND evtol_json_check ${_sample} failed_step==2)
 set_tests_properties("json check: the exit code says a check failed" PROPERTIES WILL_FAIL TRUE)
+# --agree: the same figure in several files, within a relative tolerance.
+add_test(NAME "json check: figures that agree within the tolerance pass"
+         COMMAND evtol_json_check --agree inner/worst_final_residual 0.01 ${_sample} ${_sample})
+add_test(NAME "json check: figures that disagree fail naming the spread"
+         COMMAND evtol_json_check --agree interfaces/1/closure_error_child_side/area 0.5 ${_sample}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sample_other.json)
+set_tests_properties("json check: figures that disagree fail naming the spread" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "interfaces/1/closure_error_child_side/area differs by 0\\.75 of its largest value, expected at most 0\\.5")
+set_tests_properties("json check: figures that agree within the tolerance pass"
+                     "json check: figures that disagree fail naming the spread" PROPERTIES LABELS unit)
 set_tests_properties("json check: bounds, values, null and strings pass"
                      "json check: a value past its bound fails naming the file and path"
                      "json check: a missing key fails naming where the path ends" "json check: a null is not a number"

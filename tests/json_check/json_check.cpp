@@ -8,6 +8,10 @@
 // interfaces/0/closure_error_child_side/area<=1e-12. A check that fails names the file, the path
 // and what it found. Exit code 0 when every check passes, 1 when one fails (or the file cannot be
 // read as JSON, or a check is malformed), 2 without a file and a check.
+//
+// evtol_json_check --agree PATH TOL FILE FILE...: the numbers at PATH in the files agree within
+// the relative tolerance TOL, (max - min) <= TOL max |value| (runs of one case at several
+// settings that should give the same figure); the values are printed, and a failure names them.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -134,7 +138,48 @@ ordered_json read(const std::string& file) {
 
 }  // namespace
 
+// --agree PATH TOL FILE...: 0 when the values agree, 1 when not (or one cannot be read).
+int agree(const std::string& path, const std::string& tolerance, const std::vector<std::string>& files) {
+  const std::optional<double> tol = number(tolerance);
+  if (!tol || !(*tol >= 0.0)) {
+    std::fprintf(stderr, "--agree: bad tolerance '%s'\n", tolerance.c_str());
+    return 1;
+  }
+  std::vector<double> values;
+  std::string shown;
+  for (const std::string& file : files) {
+    try {
+      const ordered_json doc = read(file);
+      const ordered_json& found = find(doc, path);
+      if (!found.is_number()) throw Failure{path + " = " + found.dump() + ", expected a number"};
+      values.push_back(found.get<double>());
+      shown += "  " + file + ": " + path + " = " + found.dump() + "\n";
+    } catch (const Failure& f) {
+      std::fprintf(stderr, "%s: %s\n", file.c_str(), f.message.c_str());
+      return 1;
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  const double scale = std::max(std::abs(*lo), std::abs(*hi));
+  const double spread = scale > 0.0 ? (*hi - *lo) / scale : 0.0;
+  std::printf("%s", shown.c_str());
+  if (!(spread <= *tol)) {
+    std::fprintf(stderr, "%s differs by %g of its largest value, expected at most %s\n", path.c_str(), spread,
+                 tolerance.c_str());
+    return 1;
+  }
+  std::printf("%s agrees within %g (<= %s)\n", path.c_str(), spread, tolerance.c_str());
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc >= 2 && std::string_view(argv[1]) == "--agree") {
+    if (argc < 6) {
+      std::fputs("usage: evtol_json_check --agree PATH TOL FILE FILE...\n", stderr);
+      return 2;
+    }
+    return agree(argv[2], argv[3], std::vector<std::string>(argv + 4, argv + argc));
+  }
   if (argc < 3) {
     std::fputs("usage: evtol_json_check FILE PATH<=BOUND|PATH>=BOUND|PATH==VALUE...\n", stderr);
     return 2;

@@ -49,6 +49,7 @@ struct FlowStepRecord {
   int residual_evaluations = 0;   // ... and their cost (evtol::mgfv::InnerReport)
   double first_residual = 0.0, final_residual = 0.0;
   int inner_stop = 0;             // evtol::mgfv::InnerStop
+  int hlle_faces = 0;             // faces whose flux the step's last residual took from HLLE
   int sub_iterations = 1;
   double load_change = 0.0;       // |F_s - F_{s-1}| / |F_s| between the last two sub-iterations
 };
