@@ -139,7 +139,7 @@ set_tests_properties("cli: fly --aero disk refuses a restart with another low-Ma
 evtol_cli_test("fly --aero disk warns when its flow steps end at the cap" CODE 0 OUT ${_work}/fly-disk-capped
                FILES summary.json flow_steps.csv
                REGEX "warning.*% of the [0-9]+ flow steps ended at the iteration cap \\(cfd\\.inner_max_iterations = 2\\).*more than cfd\\.inner_max_capped_fraction = 0\\.05"
-               ARGS fly --aero disk ${_cfd_short} --set flight.end_time_s=0.004 --set cfd.inner_max_iterations=2
+               ARGS fly --aero disk ${_cfd_short} --set cfd.inner_max_iterations=2
                     --set cfd.inner_absolute_floor=0 --set cfd.checkpoint_every=0 --no-figures --grid ${_work}/fly-disk/grid
                     --out ${_work}/fly-disk-capped)
 set_tests_properties("cli: fly --aero disk warns when its flow steps end at the cap" PROPERTIES FIXTURES_SETUP fly_disk_capped
