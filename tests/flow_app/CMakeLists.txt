@@ -275,8 +275,8 @@ foreach(mach 0.1 0.01 0.001)
   evtol_cli_test("Gresho's vortex at M = ${mach} with lmroe" CODE 0 OUT ${_dir} FILES summary.json
                   REGEX "kinetic energy relative to the default velocity"
                   ARGS flow ${_examples}/gresho.toml --set initial.gresho.mach=${mach} --set time.dt=${_dt}
-                       --set time.end_time=${_end} --set "mesh.cells=[20,20,1]" --set solver.inner_scheme=newton-krylov
-                       --set solver.krylov_dimension=30 --set solver.relative_drop=1e-5 --out ${_dir})
+                       --set time.end_time=${_end} --set "mesh.cells=[20,20,1]" --set solver.relative_drop=1e-5
+                       --out ${_dir})
   set_tests_properties("flow cli: Gresho's vortex at M = ${mach} with lmroe" PROPERTIES LABELS validation
                        FIXTURES_SETUP flow_gresho_${mach})
   add_test(NAME "flow cli: Gresho's vortex at M = ${mach}: every step converged"
