@@ -5,12 +5,14 @@
 // the operator and the two state arrays hold (LU-SGS adds its own, printed apart), and the
 // residual's parts (EulerOperator::residual_times).
 // Usage: bench_residual [cells per edge of the cube box, default 55 -> 998 250 tetrahedra] [repetitions]
+//                       [roe | lmroe: the flux, plain Roe by default or with Rieper's low-Mach fix]
 #include <omp.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "mgfv/dual_time.hpp"
 #include "mgfv/euler_operator.hpp"
@@ -27,6 +29,11 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::max(2, std::atoi(argv[1])) : 55;
   const int reps = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const bool lmroe = argc > 3 && std::string(argv[3]) == "lmroe";
+  if (argc > 3 && !lmroe && std::string(argv[3]) != "roe") {
+    std::fprintf(stderr, "bench_residual: the flux is roe or lmroe, not %s\n", argv[3]);
+    return 2;
+  }
   double t0 = now();
   evtol::mgfv::Mesh mesh = evtol::mgfv::box_tetrahedra(n, n, n);
   evtol::mgfv::jitter(mesh, 0.2, 1);
@@ -35,7 +42,9 @@ int main(int argc, char** argv) {
   const evtol::mgfv::IdealGas gas{};
   const evtol::mgfv::Primitive inf{1.0, Eigen::Vector3d(0.3, 0.1, -0.05), 1.0 / gas.gamma};
   std::vector<evtol::mgfv::BoundaryCondition> bcs(6, evtol::mgfv::BoundaryCondition{evtol::mgfv::BoundaryKind::far_field, inf});
-  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, {});
+  evtol::mgfv::OperatorSettings settings;
+  if (lmroe) settings.roe.low_mach = evtol::mgfv::LowMach::lmroe;
+  evtol::mgfv::EulerOperator op(evtol::mgfv::solver_topology(mesh), bcs, settings);
   const Eigen::Matrix3Xd x = evtol::mgfv::node_positions(mesh.nodes());
   const auto cells = static_cast<double>(mesh.num_cells());
   evtol::mgfv::States q(5, mesh.num_cells());
@@ -48,8 +57,9 @@ int main(int argc, char** argv) {
   evtol::mgfv::States r;
   std::vector<double> dtau;
   std::printf("mesh: %d x %d x %d box of tetrahedra, %.0f cells, %d faces; generation, jitter, renumbering %.1f s "
-              "(bandwidth %d -> %d)\n",
-              n, n, n, cells, mesh.num_faces(), t_mesh, renumbering.bandwidth_before, renumbering.bandwidth_after);
+              "(bandwidth %d -> %d); flux %s\n",
+              n, n, n, cells, mesh.num_faces(), t_mesh, renumbering.bandwidth_before, renumbering.bandwidth_after,
+              lmroe ? "Roe with Rieper's low-Mach fix" : "Roe");
   evtol::mgfv::LuSgs lu_sgs(16);
   evtol::mgfv::States dq;
   for (const int threads : {1, 2}) {
