@@ -6,16 +6,24 @@ add_library(evtol_test_main STATIC test_main.cpp)
 target_link_libraries(evtol_test_main PUBLIC Catch2::Catch2)
 target_compile_features(evtol_test_main PUBLIC cxx_std_20)
 
-# evtol_catch_test(<name> SOURCES ... LIBS ... [LABELS ...])
+# evtol_catch_test(<name> SOURCES ... LIBS ... [LABELS ...] [ONE_THREAD])
+# ONE_THREAD: its tests run with OMP_NUM_THREADS=1. ctest runs two tests at once; two OpenMP
+# threads each oversubscribe two cores, and the threads that spin while they wait made the flow
+# solver's validation runs several times slower (the piston: 17 s alone, 195 s in the suite).
+# Their answers do not depend on the thread count (the solver's sums are in a fixed order).
 function(evtol_catch_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_THREAD" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE evtol_test_main ${ARG_LIBS})
   evtol_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}")
+  set(environment "")
+  if(ARG_ONE_THREAD)
+    set(environment ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${ARG_LABELS}" ${environment})
 endfunction()
 
 # evtol_cli_test(<name> CODE <n> [REGEX <re>] [OUT <dir>] [FILES ...] ARGS ...): runs `evtol ARGS`

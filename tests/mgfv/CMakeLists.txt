@@ -7,5 +7,5 @@ evtol_catch_test(mgfv_tests
 evtol_catch_test(mgfv_validation
   SOURCES sod_validation.cpp piston_validation.cpp vortex_validation.cpp closed_box_validation.cpp
           toro_validation.cpp low_mach_validation.cpp
-  LIBS evtol::mgfv LABELS validation)
+  LIBS evtol::mgfv LABELS validation ONE_THREAD)
 evtol_catch_test(mgfv_disk_validation SOURCES actuator_disk_validation.cpp LIBS evtol::mgfv LABELS slow)
